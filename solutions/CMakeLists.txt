@@ -8,3 +8,16 @@ rl_exercise_library(03_neural_networks SOURCES backward.cpp adam_update.cpp
   COMMON common/nn/linear.cpp common/nn/activations.cpp common/nn/mlp.cpp common/nn/loss.cpp
          common/nn/adam.cpp common/nn/params.cpp common/nn/serialize.cpp common/nn/gradcheck.cpp)
 rl_exercise_library(04_dqn SOURCES dqn.cpp sum_tree.cpp LINK solutions_03_neural_networks)
+# The MuJoCo task layer (common/tasks, common/rl/evaluation) plus Hopper's reward and termination,
+# which a learner writes in chapter 05. Every chapter from 05 on links solutions_05_mujoco_tasks.
+find_package(Threads REQUIRED)
+rl_exercise_library(05_mujoco_tasks SOURCES hopper_rules.cpp
+  COMMON common/tasks/mujoco_task.cpp common/tasks/task_list.cpp common/tasks/hopper.cpp
+         common/tasks/walker2d.cpp common/tasks/half_cheetah.cpp common/tasks/ant.cpp
+         common/tasks/inverted_pendulum.cpp common/tasks/inverted_double_pendulum.cpp
+         common/rl/evaluation.cpp
+  LINK mujoco::mujoco Threads::Threads)
+foreach(kind solutions exercises)
+  # The task models are read from the source tree (or from $RL_TASK_MODELS).
+  target_compile_definitions(${kind}_05_mujoco_tasks PRIVATE RL_TASK_MODEL_DIR="${CMAKE_SOURCE_DIR}/common/tasks")
+endforeach()

@@ -23,11 +23,18 @@ if(NOT RL_SANITIZE)  # the sanitizers own malloc; this test replaces it to count
   set_tests_properties(unit_nn_no_allocation PROPERTIES LABELS "unit")
 endif()
 
+# The MuJoCo tasks and the batched evaluator.
+add_executable(test_tasks unit/test_tasks.cpp)
+target_link_libraries(test_tasks PRIVATE rl_doctest_main solutions_05_mujoco_tasks)
+add_test(NAME unit_tasks COMMAND test_tasks)
+set_tests_properties(unit_tasks PROPERTIES LABELS "unit")
+
 # The exercise tests: one file per chapter, built against solutions/ and against exercises/.
 rl_exercise_tests(ch01 01_value_iteration SOURCES exercises/ch01_value_iteration.cpp)
 rl_exercise_tests(ch02 02_policy_iteration SOURCES exercises/ch02_policy_iteration.cpp)
 rl_exercise_tests(ch03 03_neural_networks SOURCES exercises/ch03_neural_networks.cpp)
 rl_exercise_tests(ch04 04_dqn SOURCES exercises/ch04_dqn.cpp)
+rl_exercise_tests(ch05 05_mujoco_tasks SOURCES exercises/ch05_mujoco_tasks.cpp)
 
 # The exercise system: exercises/ is what solutions/ generates; every shipped exercise fails;
 # every solution passes (the checker itself runs the tests, as a learner would).

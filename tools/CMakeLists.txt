@@ -12,3 +12,7 @@ endforeach()
 # `cmake --build build/release --target exercises` regenerates exercises/ from solutions/.
 add_custom_target(exercises COMMAND exgen --root ${CMAKE_SOURCE_DIR} COMMENT "Generating exercises/ from solutions/")
 add_subdirectory(bench)
+
+# The task inspector.
+add_executable(tasks tasks/tasks.cpp)
+target_link_libraries(tasks PRIVATE solutions_05_mujoco_tasks)

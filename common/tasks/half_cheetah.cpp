@@ -1,0 +1,40 @@
+// HalfCheetah-v2: a planar cat rewarded for running forward (model: half_cheetah.xml).
+// obs (17) = qpos[1:9] (rootz relative to the start, torso angle, bthigh, bshin, bfoot, fthigh,
+// fshin, ffoot), qvel[0:9] unclipped. It never terminates: every episode lasts 1000 steps.
+#include <mujoco/mujoco.h>
+
+#include "tasks/task_list.hpp"
+
+namespace rl {
+namespace {
+
+class HalfCheetah final : public MujocoTask {
+ public:
+  explicit HalfCheetah(const TaskOptions& options)
+      : MujocoTask({"HalfCheetah", "half_cheetah.xml", 17, 5}, options) {}
+  std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<HalfCheetah>(*this); }
+
+ private:
+  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
+    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.1);
+    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
+    normal_noise(rng, qvel, zero.data(), model_->nv, 0.1);  // NOTE: normal here, not uniform
+  }
+  void reward_and_done(std::span<const double> action, double x_before, StepResult& r) const override {
+    r.terms.forward = (data_->qpos[0] - x_before) / dt();
+    r.terms.control = -0.1 * squared_norm(action);
+    r.terminated = false;
+  }
+  void observe(double* obs) const override {
+    for (int i = 0; i < 8; ++i) obs[i] = data_->qpos[1 + i];
+    for (int i = 0; i < 9; ++i) obs[8 + i] = data_->qvel[i];
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<MujocoTask> make_half_cheetah(const TaskOptions& options) {
+  return std::make_unique<HalfCheetah>(options);
+}
+
+}  // namespace rl

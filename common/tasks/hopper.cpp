@@ -1,0 +1,39 @@
+// Hopper-v2: a one-legged planar robot rewarded for hopping forward (model: hopper.xml).
+// obs (11) = qpos[1:6] (height, torso angle, thigh, leg, foot), clip(qvel[0:6], -10, 10).
+// The reward and termination are chapter 05's exercises (solutions/05_mujoco_tasks/hopper_rules.cpp).
+#include <algorithm>
+
+#include <mujoco/mujoco.h>
+
+#include "05_mujoco_tasks/hopper_rules.hpp"
+#include "tasks/task_list.hpp"
+
+namespace rl {
+namespace {
+
+class Hopper final : public MujocoTask {
+ public:
+  explicit Hopper(const TaskOptions& options) : MujocoTask({"Hopper", "hopper.xml", 11, 4}, options) {}
+  std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Hopper>(*this); }
+
+ private:
+  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
+    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.005);
+    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
+    uniform_noise(rng, qvel, zero.data(), model_->nv, 0.005);
+  }
+  void reward_and_done(std::span<const double> action, double x_before, StepResult& r) const override {
+    r.terms = ch05::hopper_reward(x_before, data_->qpos[0], dt(), action);
+    r.terminated = ch05::hopper_terminated({data_->qpos, 6}, {data_->qvel, 6});
+  }
+  void observe(double* obs) const override {
+    for (int i = 0; i < 5; ++i) obs[i] = data_->qpos[1 + i];
+    for (int i = 0; i < 6; ++i) obs[5 + i] = std::clamp(data_->qvel[i], -10.0, 10.0);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<MujocoTask> make_hopper(const TaskOptions& options) { return std::make_unique<Hopper>(options); }
+
+}  // namespace rl

@@ -1,0 +1,56 @@
+// InvertedDoublePendulum-v2: balance two poles in series on a cart (model:
+// inverted_double_pendulum.xml). obs (11) = cart x, sin and cos of both hinge angles,
+// clip(qvel, -10, 10), clip(qfrc_constraint, -10, 10). Reward 10 minus the tip's distance from
+// (0, 2) and a velocity penalty; ends when the tip's height y <= 1.
+#include <algorithm>
+#include <cmath>
+
+#include <mujoco/mujoco.h>
+
+#include "tasks/task_list.hpp"
+
+namespace rl {
+namespace {
+
+class InvertedDoublePendulum final : public MujocoTask {
+ public:
+  explicit InvertedDoublePendulum(const TaskOptions& options)
+      : MujocoTask({"InvertedDoublePendulum", "inverted_double_pendulum.xml", 11, 5}, options) {
+    tip_ = site_id("tip");
+  }
+  std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<InvertedDoublePendulum>(*this); }
+
+ private:
+  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
+    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.1);
+    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
+    normal_noise(rng, qvel, zero.data(), model_->nv, 0.1);
+  }
+  void reward_and_done(std::span<const double>, double, StepResult& r) const override {
+    // site_xpos after mj_step is the tip at the start of the last substep, as v2 read it.
+    const double x = data_->site_xpos[3 * tip_], y = data_->site_xpos[3 * tip_ + 2];
+    const double w1 = data_->qvel[1], w2 = data_->qvel[2];
+    r.terms.healthy = 10.0;
+    r.terms.distance = -(0.01 * x * x + (y - 2) * (y - 2));
+    r.terms.velocity = -(1e-3 * w1 * w1 + 5e-3 * w2 * w2);
+    r.terminated = y <= 1;
+  }
+  void observe(double* obs) const override {
+    obs[0] = data_->qpos[0];
+    obs[1] = std::sin(data_->qpos[1]);
+    obs[2] = std::sin(data_->qpos[2]);
+    obs[3] = std::cos(data_->qpos[1]);
+    obs[4] = std::cos(data_->qpos[2]);
+    for (int i = 0; i < 3; ++i) obs[5 + i] = std::clamp(data_->qvel[i], -10.0, 10.0);
+    for (int i = 0; i < 3; ++i) obs[8 + i] = std::clamp(data_->qfrc_constraint[i], -10.0, 10.0);
+  }
+  int tip_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<MujocoTask> make_inverted_double_pendulum(const TaskOptions& options) {
+  return std::make_unique<InvertedDoublePendulum>(options);
+}
+
+}  // namespace rl

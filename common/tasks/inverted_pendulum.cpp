@@ -1,0 +1,44 @@
+// InvertedPendulum-v2: keep a pole upright on a cart (model: inverted_pendulum.xml).
+// obs (4) = qpos (cart x, pole angle), qvel. Reward 1 per step; ends when |angle| > 0.2 rad.
+#include <cmath>
+
+#include <mujoco/mujoco.h>
+
+#include "tasks/task_list.hpp"
+
+namespace rl {
+namespace {
+
+class InvertedPendulum final : public MujocoTask {
+ public:
+  explicit InvertedPendulum(const TaskOptions& options)
+      : MujocoTask({"InvertedPendulum", "inverted_pendulum.xml", 4, 2}, options) {}
+  std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<InvertedPendulum>(*this); }
+
+ private:
+  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
+    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.01);
+    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
+    uniform_noise(rng, qvel, zero.data(), model_->nv, 0.01);
+  }
+  void reward_and_done(std::span<const double>, double, StepResult& r) const override {
+    r.terms.healthy = 1.0;
+    bool finite = true;
+    for (int i = 0; i < 2; ++i) finite = finite && std::isfinite(data_->qpos[i]) && std::isfinite(data_->qvel[i]);
+    r.terminated = !(finite && std::abs(data_->qpos[1]) <= 0.2);
+  }
+  void observe(double* obs) const override {
+    obs[0] = data_->qpos[0];
+    obs[1] = data_->qpos[1];
+    obs[2] = data_->qvel[0];
+    obs[3] = data_->qvel[1];
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<MujocoTask> make_inverted_pendulum(const TaskOptions& options) {
+  return std::make_unique<InvertedPendulum>(options);
+}
+
+}  // namespace rl

@@ -1,0 +1,42 @@
+// Walker2d-v2: a planar biped rewarded for walking forward (model: walker2d.xml).
+// obs (17) = qpos[1:9] (height, torso angle, right thigh/leg/foot, left thigh/leg/foot),
+// clip(qvel[0:9], -10, 10). Ends when the height leaves (0.8, 2.0) or the angle leaves (-1, 1).
+#include <algorithm>
+
+#include <mujoco/mujoco.h>
+
+#include "tasks/task_list.hpp"
+
+namespace rl {
+namespace {
+
+class Walker2d final : public MujocoTask {
+ public:
+  explicit Walker2d(const TaskOptions& options) : MujocoTask({"Walker2d", "walker2d.xml", 17, 4}, options) {}
+  std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Walker2d>(*this); }
+
+ private:
+  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
+    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.005);
+    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
+    uniform_noise(rng, qvel, zero.data(), model_->nv, 0.005);
+  }
+  void reward_and_done(std::span<const double> action, double x_before, StepResult& r) const override {
+    r.terms.forward = (data_->qpos[0] - x_before) / dt();
+    r.terms.healthy = 1.0;
+    r.terms.control = -1e-3 * squared_norm(action);
+    const double height = data_->qpos[1], angle = data_->qpos[2];
+    // NOTE: v2 has no finiteness check here; a NaN height fails the comparisons and ends the episode.
+    r.terminated = !(height > 0.8 && height < 2.0 && angle > -1.0 && angle < 1.0);
+  }
+  void observe(double* obs) const override {
+    for (int i = 0; i < 8; ++i) obs[i] = data_->qpos[1 + i];
+    for (int i = 0; i < 9; ++i) obs[8 + i] = std::clamp(data_->qvel[i], -10.0, 10.0);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<MujocoTask> make_walker2d(const TaskOptions& options) { return std::make_unique<Walker2d>(options); }
+
+}  // namespace rl
