@@ -21,3 +21,9 @@ foreach(kind solutions exercises)
   # The task models are read from the source tree (or from $RL_TASK_MODELS).
   target_compile_definitions(${kind}_05_mujoco_tasks PRIVATE RL_TASK_MODEL_DIR="${CMAKE_SOURCE_DIR}/common/tasks")
 endforeach()
+# DDPG: the critic target and the actor update are exercises; the critic, the agent and the
+# training loop (shared by chapters 07 and 09) are in chapters/06_ddpg/.
+rl_exercise_library(06_ddpg SOURCES ddpg.cpp
+  COMMON chapters/06_ddpg/critic.cpp chapters/06_ddpg/ddpg_agent.cpp chapters/06_ddpg/train_loop.cpp
+  LINK solutions_03_neural_networks solutions_05_mujoco_tasks)
+rl_exercise_library(07_td3 SOURCES td3.cpp COMMON chapters/07_td3/td3_agent.cpp LINK solutions_06_ddpg)

@@ -233,4 +233,14 @@ int run_main(const std::string& program, const std::function<int()>& body) {
   }
 }
 
+std::string flag_value(int argc, const char* const* argv, const std::string& name, const std::string& fallback) {
+  std::string value = fallback;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == name && i + 1 < argc) value = argv[++i];
+    else if (arg.rfind(name + "=", 0) == 0) value = arg.substr(name.size() + 1);
+  }
+  return value;
+}
+
 }  // namespace rl

@@ -148,6 +148,10 @@ class Cli {
 // The program's name as it was invoked (the file name of argv[0]), for messages and --help.
 std::string program_name(const char* argv0);
 
+// The value of `--name VALUE` or `--name=VALUE` in argv (the last one wins), or `fallback`. For
+// presets, which must set defaults before the other flags are registered.
+std::string flag_value(int argc, const char* const* argv, const std::string& name, const std::string& fallback);
+
 // Keeps large freed blocks in glibc's heap instead of returning them to the OS (see cli.cpp).
 void tune_malloc();
 

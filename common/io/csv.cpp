@@ -27,6 +27,21 @@ std::string CsvTable::str() const {
   return text;
 }
 
+void CsvTable::restore(const std::string& text) {
+  const std::string header = fmt::format("{}", fmt::join(columns_, ","));
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) throw std::runtime_error("CsvTable::restore: the text does not end with a newline");
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  if (lines.empty() || lines.front() != header)
+    throw std::runtime_error("CsvTable::restore: the header is not '" + header + "'");
+  lines_.assign(lines.begin() + 1, lines.end());
+}
+
 void CsvTable::save(const std::filesystem::path& path) const { write_file_atomic(path, str()); }
 
 }  // namespace rl

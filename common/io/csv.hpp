@@ -30,6 +30,9 @@ class CsvTable {
   std::size_t size() const { return lines_.size(); }
   std::string str() const;                            // header and rows, '\n' after each
   void save(const std::filesystem::path& path) const;  // atomic
+  // Replaces the rows with those of `text` (what str() wrote, for resuming from a checkpoint).
+  // Throws std::runtime_error if its header differs from this table's columns.
+  void restore(const std::string& text);
 
  private:
   void check_width(std::size_t n) const;

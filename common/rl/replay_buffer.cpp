@@ -2,7 +2,10 @@
 #include "rl/replay_buffer.hpp"
 
 #include <stdexcept>
+#include <algorithm>
 #include <string>
+
+#include <fmt/format.h>
 
 namespace rl {
 
@@ -64,6 +67,22 @@ void ReplayBuffer::gather(const std::vector<std::int64_t>& indices, Batch& out) 
     out.terminated(0, j) = terminated_(0, i);
     out.truncated(0, j) = truncated_(0, i);
   }
+}
+
+std::vector<nn::NamedTensor> ReplayBuffer::tensors() {
+  auto t = [this](const char* name, nn::Matrix& m) {
+    return nn::NamedTensor{std::string("replay.") + name, nn::NamedTensor::kFloat32, m.data(), m.rows(), size_};
+  };
+  return {t("obs", obs_), t("actions", actions_), t("rewards", rewards_), t("next_obs", next_obs_),
+          t("terminated", terminated_), t("truncated", truncated_)};
+}
+
+void ReplayBuffer::restore_extent(std::int64_t size, std::int64_t next) {
+  if (size < 0 || size > capacity_ || next < 0 || next >= std::max<std::int64_t>(capacity_, 1) || (size < capacity_ && next != size))
+    throw std::runtime_error(fmt::format("replay buffer: a saved size {} and position {} do not fit capacity {}", size,
+                                         next, capacity_));
+  size_ = size;
+  next_ = next;
 }
 
 }  // namespace rl

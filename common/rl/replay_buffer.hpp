@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "nn/serialize.hpp"
 #include "nn/tensor.hpp"
 #include "random/rng.hpp"
 
@@ -52,6 +53,10 @@ class ReplayBuffer {
   std::int64_t capacity() const { return capacity_; }
   std::int64_t next_index() const { return next_; }  // where the next add() writes
   int obs_dim() const { return obs_dim_; }
+  // For checkpoints: the stored columns [0, size()) as named tensors (to save, or to load into
+  // after restore_extent has set the size the saved file holds).
+  std::vector<nn::NamedTensor> tensors();
+  void restore_extent(std::int64_t size, std::int64_t next);
   int act_dim() const { return act_dim_; }
 
  private:

@@ -20,6 +20,18 @@ class Ant final : public MujocoTask {
   }
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Ant>(*this); }
 
+  std::vector<std::string> observation_names() const override {
+    std::vector<std::string> n = {"torso_z", "quat_w", "quat_x", "quat_y", "quat_z"};
+    const char* joints[] = {"hip_1", "ankle_1", "hip_2", "ankle_2", "hip_3", "ankle_3", "hip_4", "ankle_4"};
+    for (const char* j : joints) n.emplace_back(j);
+    for (const char* v : {"v_x", "v_y", "v_z", "w_x", "w_y", "w_z"}) n.emplace_back(v);
+    for (const char* j : joints) n.push_back(std::string("v_") + j);
+    const char* parts[] = {"torque_x", "torque_y", "torque_z", "force_x", "force_y", "force_z"};
+    for (int b = 0; b < model_->nbody; ++b)
+      for (const char* p : parts) n.push_back(std::string("cfrc_") + mj_id2name(model_.get(), mjOBJ_BODY, b) + "_" + p);
+    return n;
+  }
+
  private:
   void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
     // NOTE: the noise goes onto the raw quaternion too, which v2 does not renormalise.

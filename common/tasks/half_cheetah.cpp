@@ -14,6 +14,11 @@ class HalfCheetah final : public MujocoTask {
       : MujocoTask({"HalfCheetah", "half_cheetah.xml", 17, 5}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<HalfCheetah>(*this); }
 
+  std::vector<std::string> observation_names() const override {
+    return {"rootz", "rooty", "bthigh", "bshin", "bfoot", "fthigh", "fshin", "ffoot",
+            "v_rootx", "v_rootz", "v_rooty", "v_bthigh", "v_bshin", "v_bfoot", "v_fthigh", "v_fshin", "v_ffoot"};
+  }
+
  private:
   void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
     uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.1);

@@ -16,6 +16,10 @@ class Hopper final : public MujocoTask {
   explicit Hopper(const TaskOptions& options) : MujocoTask({"Hopper", "hopper.xml", 11, 4}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Hopper>(*this); }
 
+  std::vector<std::string> observation_names() const override {
+    return {"rootz", "rooty", "thigh", "leg", "foot", "v_rootx", "v_rootz", "v_rooty", "v_thigh", "v_leg", "v_foot"};
+  }
+
  private:
   void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
     uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.005);

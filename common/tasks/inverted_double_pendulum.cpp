@@ -20,6 +20,11 @@ class InvertedDoublePendulum final : public MujocoTask {
   }
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<InvertedDoublePendulum>(*this); }
 
+  std::vector<std::string> observation_names() const override {
+    return {"cart_x", "sin_hinge", "sin_hinge2", "cos_hinge", "cos_hinge2", "v_cart", "w_hinge", "w_hinge2",
+            "constraint_slider", "constraint_hinge", "constraint_hinge2"};
+  }
+
  private:
   void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
     uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.1);

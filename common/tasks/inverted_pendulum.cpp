@@ -15,6 +15,8 @@ class InvertedPendulum final : public MujocoTask {
       : MujocoTask({"InvertedPendulum", "inverted_pendulum.xml", 4, 2}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<InvertedPendulum>(*this); }
 
+  std::vector<std::string> observation_names() const override { return {"cart_x", "pole_angle", "v_cart", "w_pole"}; }
+
  private:
   void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
     uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.01);

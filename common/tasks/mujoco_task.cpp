@@ -136,9 +136,13 @@ StepResult MujocoTask::step_impl(std::span<const T> action) {
   StepResult result;
   reward_and_done(action_buffer_, x_before_, result);
   result.reward = result.terms.sum();
-  if (bad_state_warnings(data_) != warnings_before) {  // MuJoCo has reset its data to qpos0
+  if (bad_state_warnings(data_) != warnings_before) {
+    // MuJoCo has reset its data to qpos0, so the terms just computed compare unrelated states:
+    // the step earns nothing and ends the episode.
     result.unstable = true;
     result.terminated = true;
+    result.terms = RewardTerms{};
+    result.reward = 0;
   }
   result.truncated = !result.terminated && steps_ >= options_.max_episode_steps;
   done_ = result.terminated || result.truncated;

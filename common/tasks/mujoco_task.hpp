@@ -16,7 +16,8 @@
 // - The 1000-step time limit is truncation; `terminated` is the task's own end. A step can be both
 //   the 1000th and a termination: then terminated is true and truncated is false (gym's TimeLimit).
 // - A simulator that blows up (MuJoCo finds NaN or huge values in qpos, qvel or qacc and resets
-//   its data) ends the episode: terminated and unstable are true. mujoco-py raised an exception here.
+//   its data) ends the episode: terminated and unstable are true, and the step's reward is 0 (its
+//   terms would compare unrelated states). mujoco-py raised an exception here.
 #pragma once
 
 #include <cstdint>
@@ -98,6 +99,8 @@ class MujocoTask {
   StepResult step(std::span<const float> action);
 
   const std::vector<double>& observation() const { return obs_; }
+  // What each observation entry is, in order (for chapter 05 and `tasks info`).
+  virtual std::vector<std::string> observation_names() const = 0;
   int steps() const { return steps_; }
   bool done() const { return done_; }
 

@@ -15,6 +15,11 @@ class Walker2d final : public MujocoTask {
   explicit Walker2d(const TaskOptions& options) : MujocoTask({"Walker2d", "walker2d.xml", 17, 4}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Walker2d>(*this); }
 
+  std::vector<std::string> observation_names() const override {
+    return {"rootz", "rooty", "thigh", "leg", "foot", "thigh_left", "leg_left", "foot_left",
+            "v_rootx", "v_rootz", "v_rooty", "v_thigh", "v_leg", "v_foot", "v_thigh_left", "v_leg_left", "v_foot_left"};
+  }
+
  private:
   void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
     uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.005);

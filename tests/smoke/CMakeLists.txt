@@ -129,3 +129,35 @@ rl_smoke(ch04_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 4\\.[0-9
 add_test(NAME slow_ch04_learns COMMAND ${CMAKE_COMMAND} "-DCMD=${bin};--seed;3;--out;${scratch}/ch04_slow;--quiet"
          -DRC=0 "-DSTDOUT_REGEX=solved" -DCLEAN=${scratch}/ch04_slow -P ${expect})
 set_tests_properties(slow_ch04_learns PROPERTIES LABELS "slow")
+
+# Chapter 05 and the task inspector.
+set(bin $<TARGET_FILE:ch05_mujoco_tasks>)
+set(out ${scratch}/ch05_mujoco_tasks)
+rl_smoke(ch05_help RC 0 COMMAND ${bin} --help)
+rl_smoke(ch05_run RC 0 CLEAN ${out} FOLDER ${out} FILES baselines.csv episodes.csv config.toml summary.json
+         STDOUT_REGEX "InvertedDoublePendulum" COMMAND ${bin} --episodes 3 --out ${out} --quiet)
+rl_smoke(ch05_config_reproduces RC 0 CLEAN ${out}_again FOLDER ${out}_again FILES baselines.csv episodes.csv
+         SAME_AS ${out} DEPENDS smoke_ch05_run COMMAND ${bin} --config ${out}/config.toml --out ${out}_again --quiet)
+rl_smoke(ch05_refuses_existing RC 2 ONE_LINE STDERR_REGEX "already holds a run" DEPENDS smoke_ch05_config_reproduces
+         COMMAND ${bin} --out ${out})
+rl_smoke(ch05_bad_task RC 2 ONE_LINE STDERR_REGEX "--task.*allowed: all, Hopper" ABSENT ${out}_bad
+         COMMAND ${bin} --task CartPole --out ${out}_bad)
+rl_smoke(ch05_bad_episodes RC 2 ONE_LINE STDERR_REGEX "--episodes" ABSENT ${out}_bad COMMAND ${bin} --episodes 0 --out ${out}_bad)
+rl_smoke(ch05_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 5\\.[12] is not implemented yet" ABSENT ${scratch}/mine05
+         COMMAND $<TARGET_FILE:ch05_mujoco_tasks_mine> --task Hopper --episodes 2 --out ${scratch}/mine05 --quiet)
+
+set(tasks $<TARGET_FILE:tasks>)
+set(data ${CMAKE_SOURCE_DIR}/tests/data)
+rl_smoke(tasks_list RC 0 STDOUT_REGEX "Hopper.*Walker2d.*HalfCheetah.*Ant.*InvertedPendulum.*InvertedDoublePendulum" COMMAND ${tasks} list)
+rl_smoke(tasks_info RC 0 STDOUT_REGEX "\"obs_dim\": 11.*\"total_mass\": 15\\.82" COMMAND ${tasks} info Hopper)
+rl_smoke(tasks_rollout RC 0 STDOUT_REGEX "^step,reward,terminated,truncated,obs_0,.*,obs_10\n1,.*\n3,[^\n]*\n$"
+         COMMAND ${tasks} rollout Hopper --actions ${data}/hopper_actions.csv --no-reset-noise)
+rl_smoke(tasks_random RC 0 STDOUT_REGEX "\"return_mean\"" COMMAND ${tasks} random Ant --episodes 2 --seed 3)
+rl_smoke(tasks_speed RC 0 STDOUT_REGEX "\"overhead_percent\"" COMMAND ${tasks} speed InvertedPendulum --seconds 0.1)
+rl_smoke(tasks_bad_task RC 2 ONE_LINE STDERR_REGEX "unknown task 'Humanoid'; allowed: Hopper" COMMAND ${tasks} info Humanoid)
+rl_smoke(tasks_bad_actions RC 2 ONE_LINE STDERR_REGEX "bad_actions.csv:2: 'abc' is not a finite number"
+         COMMAND ${tasks} rollout Hopper --actions ${data}/bad_actions.csv)
+rl_smoke(tasks_short_actions RC 2 ONE_LINE STDERR_REGEX "short_actions.csv:1: 2 values, expected 3"
+         COMMAND ${tasks} rollout Hopper --actions ${data}/short_actions.csv)
+rl_smoke(tasks_missing_actions RC 2 ONE_LINE STDERR_REGEX "cannot open" COMMAND ${tasks} rollout Hopper --actions /nonexistent.csv)
+rl_smoke(tasks_no_subcommand RC 2 ONE_LINE COMMAND ${tasks})

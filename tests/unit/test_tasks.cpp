@@ -7,13 +7,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <string>
 
 #include <mujoco/mujoco.h>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 #include "rl/evaluation.hpp"
 #include "tasks/mujoco_task.hpp"
 
@@ -87,6 +87,7 @@ TEST_SUITE("tasks") {
       CHECK(m->nv == e.nv);
       CHECK(m->nu == e.nu);
       CHECK(task->obs_dim() == e.obs);
+      CHECK(task->observation_names().size() == static_cast<std::size_t>(e.obs));
       CHECK(task->act_dim() == e.nu);
       for (int i = 0; i < e.nu; ++i) {
         CHECK(task->act_low()[static_cast<std::size_t>(i)] == e.low);
@@ -229,11 +230,7 @@ TEST_SUITE("tasks") {
     {
       // Below 0.2 the torso sphere (radius 0.25) is 5 cm into the floor, and the contact pushes it
       // straight back out within a step. So drop the Ant through a floor that does not collide.
-      std::string xml;
-      {
-        std::ifstream in(rl::task_model_dir() + "/ant.xml");
-        xml.assign(std::istreambuf_iterator<char>(in), {});
-      }
+      std::string xml = rl::read_file(rl::task_model_dir() + "/ant.xml");
       const std::string floor = "conaffinity=\"1\"";
       REQUIRE(xml.find(floor) != std::string::npos);
       xml.replace(xml.find(floor), floor.size(), "conaffinity=\"0\"");
@@ -381,6 +378,15 @@ TEST_SUITE("tasks") {
     const rl::StepResult r = zero_step(*ip);
     CHECK(r.unstable);
     CHECK(r.terminated);
+    CHECK(r.reward == 0.0);
+    auto hopper = reset_task("Hopper");
+    std::vector<double> hv(6, 0.0);
+    hv[0] = 1e12;  // a forward "velocity" MuJoCo refuses: no giant forward reward either
+    hopper->set_qpos_qvel(qpos0("Hopper"), hv);
+    const rl::StepResult h = zero_step(*hopper);
+    CHECK(h.unstable);
+    CHECK(h.reward == 0.0);
+    CHECK(h.terms.forward == 0.0);
   }
 
   TEST_CASE("missing and broken models fail with the path and MuJoCo's message") {

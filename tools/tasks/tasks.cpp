@@ -41,6 +41,7 @@ nlohmann::ordered_json info_json(const rl::MujocoTask& task) {
   nlohmann::ordered_json masses = nlohmann::ordered_json::object();
   for (int b = 1; b < m->nbody; ++b) masses[mj_id2name(m, mjOBJ_BODY, b)] = m->body_mass[b];
   j["body_masses"] = masses;
+  j["observation"] = task.observation_names();
   j["nq"] = m->nq;
   j["nv"] = m->nv;
   j["integrator"] = m->opt.integrator == mjINT_RK4 ? "RK4" : "Euler";

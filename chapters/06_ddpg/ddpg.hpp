@@ -1,0 +1,60 @@
+// DDPG (Lillicrap et al. 2015; the paper's Algorithm 4): a deterministic actor pi_theta, a critic
+// Q_phi, and their targets, updated by Polyak averaging after every gradient step.
+//   critic: minimise (1/B) sum (Q_phi(s, a) - y)^2,  y = r + gamma (1 - terminated) Q_phi-(s', pi_theta-(s'))   (6.1), (6.2)
+//   actor:  maximise (1/B) sum Q_phi(s, pi_theta(s)), through the critic's action gradient                      (6.3)
+//   targets: phi- <- tau phi + (1 - tau) phi-,  theta- <- tau theta + (1 - tau) theta-                          (6.4)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "06_ddpg/actor_critic.hpp"
+#include "06_ddpg/agent.hpp"
+#include "random/rng.hpp"
+
+namespace ch06 {
+
+struct DdpgConfig {
+  std::vector<int> hidden = {256, 256};  // hidden layer sizes of actor and critic
+  int action_layer = 0;                  // 0: action at the critic's input (TD3's DDPG); 1: at layer 2 (original)
+  std::string init = "pytorch";          // pytorch (U(+-1/sqrt(fan_in))) or ddpg (final layers U(+-3e-3))
+  double actor_learning_rate = 3e-4;     // Adam
+  double critic_learning_rate = 3e-4;    // Adam
+  double critic_weight_decay = 0.0;      // L2 on the critic (original DDPG: 1e-2)
+  double gamma = 0.99;                   // discount
+  double tau = 0.005;                    // Polyak rate of the targets
+  bool actor_through_target_critic = false;  // errata 11: the paper's literal grad Q_phi-(s, pi(s))
+};
+
+// eq. (6.1): y = r + gamma (1 - terminated) next_q, column by column; all (1 x B). Exercise 6.1.
+void ddpg_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& next_q, double gamma,
+                 Matrix& y);
+
+class Ddpg final : public Agent {
+ public:
+  Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, rl::Rng& init_rng);
+  rl::nn::Mlp& actor() override { return actor_; }
+  rl::nn::Mlp& actor_target() override { return actor_target_; }
+  Critic& critic() { return critic_; }
+  Critic& critic_target() { return critic_target_; }
+  TrainStats train(const rl::Batch& batch) override;
+  std::int64_t iterations() const override { return iterations_; }
+  void checkpoint(rl::CheckpointState& state) override;
+
+ private:
+  DdpgConfig config_;
+  rl::nn::Mlp actor_, actor_target_;
+  Critic critic_, critic_target_;
+  rl::nn::Adam actor_adam_;
+  CriticOptimizer critic_opt_;
+  Matrix y_;
+  std::int64_t iterations_ = 0;
+};
+
+// An actor: obs -> hidden (ReLU) -> act (tanh), initialised as `init` says. Shared with TD3.
+rl::nn::Mlp make_actor(int obs_dim, int act_dim, const std::vector<int>& hidden, const std::string& init, rl::Rng& rng);
+void init_critic(Critic& critic, const std::string& init, rl::Rng& rng);
+// The networks of a critic in a checkpoint.
+void checkpoint_critic(rl::CheckpointState& state, Critic& critic, CriticOptimizer* opt, const std::string& prefix);
+
+}  // namespace ch06

@@ -1,0 +1,88 @@
+// The DDPG agent: networks, optimisers and one gradient step (Algorithm 4, lines 8-11).
+#include "06_ddpg/ddpg.hpp"
+
+#include "nn/params.hpp"
+
+namespace ch06 {
+
+rl::nn::Mlp make_actor(int obs_dim, int act_dim, const std::vector<int>& hidden, const std::string& init,
+                       rl::Rng& rng) {
+  std::vector<int> sizes = {obs_dim};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(act_dim);
+  rl::nn::Mlp actor(sizes, rl::nn::Activation::kRelu, rl::nn::Activation::kTanh);
+  if (init == "ddpg") actor.init_ddpg(rng);
+  else actor.init_pytorch(rng);
+  return actor;
+}
+
+void init_critic(Critic& critic, const std::string& init, rl::Rng& rng) {
+  const auto nets = critic.nets();
+  for (std::size_t i = 0; i < nets.size(); ++i) {
+    // Only the net that ends in Q gets DDPG's small final layer.
+    if (init == "ddpg" && i + 1 == nets.size()) nets[i]->init_ddpg(rng);
+    else nets[i]->init_pytorch(rng);
+  }
+}
+
+void checkpoint_critic(rl::CheckpointState& state, Critic& critic, CriticOptimizer* opt, const std::string& prefix) {
+  const auto nets = critic.nets();
+  for (std::size_t i = 0; i < nets.size(); ++i) {
+    const std::string p = prefix + std::to_string(i) + ".";
+    state.network(*nets[i], p);
+    if (opt) state.adam(opt->adams[i], p);
+  }
+}
+
+namespace {
+rl::nn::AdamConfig adam_config(double lr, double weight_decay = 0.0) {
+  rl::nn::AdamConfig c;
+  c.learning_rate = lr;
+  c.weight_decay = weight_decay;
+  return c;
+}
+}  // namespace
+
+Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, rl::Rng& init_rng)
+    : config_(config),
+      actor_(make_actor(obs_dim, act_dim, config.hidden, config.init, init_rng)),
+      actor_target_(actor_),
+      critic_(obs_dim, act_dim, config.hidden, config.action_layer),
+      critic_target_(critic_),
+      actor_adam_(actor_.parameters().size(), adam_config(config.actor_learning_rate)),
+      critic_opt_(critic_, adam_config(config.critic_learning_rate, config.critic_weight_decay)) {
+  init_critic(critic_, config.init, init_rng);
+  rl::nn::hard_copy(actor_target_, actor_);
+  hard_copy(critic_target_, critic_);
+}
+
+TrainStats Ddpg::train(const rl::Batch& b) {
+  ++iterations_;
+  TrainStats stats;
+  // eq. (6.1): y = r + gamma (1 - terminated) Q_phi-(s', pi_theta-(s')).
+  const rl::nn::MatrixMap next_a = actor_target_.forward(b.next_obs);
+  const rl::nn::MatrixMap next_q = critic_target_.forward(b.next_obs, next_a);
+  ddpg_target(b.rewards, b.terminated, next_q, config_.gamma, y_);
+  // eq. (6.2): the critic regresses onto y.
+  stats.critic_loss = critic_update(critic_, critic_opt_, b.obs, b.actions, y_, &stats.q_mean);
+  // eq. (6.3): the actor climbs the critic (errata 11: the paper's text names the target critic).
+  stats.actor_loss = actor_update(actor_, actor_adam_, config_.actor_through_target_critic ? critic_target_ : critic_,
+                                  b.obs);
+  stats.actor_updated = true;
+  // eq. (6.4): both targets follow by Polyak averaging.
+  const auto tau = static_cast<float>(config_.tau);
+  rl::nn::polyak_update(actor_target_, actor_, tau);
+  polyak_update(critic_target_, critic_, tau);
+  return stats;
+}
+
+void Ddpg::checkpoint(rl::CheckpointState& state) {
+  state.network(actor_, "actor.");
+  state.adam(actor_adam_, "actor.");
+  state.network(actor_target_, "actor_target.");
+  checkpoint_critic(state, critic_, &critic_opt_, "critic.");
+  checkpoint_critic(state, critic_target_, nullptr, "critic_target.");
+  state.i64("ddpg.iterations", iterations_);
+}
+
+}  // namespace ch06

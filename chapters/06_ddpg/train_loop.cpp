@@ -1,0 +1,362 @@
+// The off-policy training loop (see train_loop.hpp): acting, storing, learning, evaluating,
+// checkpointing and resuming.
+#include "06_ddpg/train_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/progress.hpp"
+#include "tasks/mujoco_task.hpp"
+
+namespace ch06 {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
+  cli.setting("--task", cfg.task, "MuJoCo task")->check(rl::one_of(rl::task_names()));
+  cli.setting("--total-timesteps", cfg.total_timesteps, "environment steps")->check(rl::in_range(1, 1e9));
+  cli.setting("--random-steps", cfg.random_steps, "uniform random actions for the first steps")->check(rl::at_least(0));
+  cli.setting("--learning-starts", cfg.learning_starts, "environment steps before the first gradient step")
+      ->check(rl::at_least(0));
+  cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity")->check(rl::in_range(1, 1e8));
+  cli.setting("--batch-size", cfg.batch_size, "transitions per gradient step")->check(rl::in_range(1, 65536));
+  cli.setting("--exploration", cfg.exploration, "exploration noise")->check(rl::one_of({"gaussian", "ou"}));
+  cli.setting("--exploration-noise", cfg.exploration_noise, "sigma of the exploration noise ([-1, 1] units)")
+      ->check(rl::in_range(0, 10));
+  cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion")->check(rl::in_range(0, 1));
+  cli.setting("--ou-sigma", cfg.ou_sigma, "Ornstein-Uhlenbeck noise scale")->check(rl::in_range(0, 10));
+  cli.setting("--train-schedule", cfg.train_schedule, "step: one update per step; episode: at each episode's end")
+      ->check(rl::one_of({"step", "episode"}));
+  cli.flag_setting("--timeout-terminal", cfg.timeout_terminal,
+                   "store time-limit ends as terminal (errata 9); the default bootstraps through them");
+  cli.flag_setting("--contact-forces", cfg.contact_forces, "Ant: compute cfrc_ext as v2 did (chapter 05)");
+  cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
+  cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation")
+      ->check(rl::in_range(1, 10000));
+  cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor");
+  cli.setting("--eval-threads", cfg.eval_threads, "threads stepping the evaluation copies (results do not depend on it)")
+      ->check(rl::in_range(1, 256));
+  cli.setting("--checkpoint-freq", cfg.checkpoint_freq, "environment steps between checkpoints")->check(rl::at_least(1));
+  cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
+      ->check(rl::at_least(1));
+}
+
+void check_loop_config(const LoopConfig& cfg) {
+  if (cfg.buffer_size < cfg.batch_size)
+    throw rl::UsageError(fmt::format("--buffer-size {} is smaller than --batch-size {}; allowed: >= batch size",
+                                     cfg.buffer_size, cfg.batch_size));
+}
+
+namespace {
+
+// The latest complete checkpoint folder (checkpoints/step_<N>), or empty.
+fs::path latest_checkpoint(const fs::path& dir, std::int64_t& step) {
+  fs::path best;
+  step = -1;
+  if (!fs::is_directory(dir)) return best;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("step_", 0) != 0 || !fs::exists(entry.path() / "state.bin")) continue;
+    const std::int64_t n = std::strtoll(name.c_str() + 5, nullptr, 10);
+    if (n > step) {
+      step = n;
+      best = entry.path();
+    }
+  }
+  return best;
+}
+
+// For tests: RL_TEST_CRASH_IN_CHECKPOINT=k ends the process in the middle of writing the k-th
+// checkpoint of this process (after its state file, before the folder is complete).
+int crash_in_checkpoint() {
+  const char* v = std::getenv("RL_TEST_CRASH_IN_CHECKPOINT");
+  return v ? std::atoi(v) : 0;
+}
+
+}  // namespace
+
+void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
+           const std::string& algo, const LoopHooks& hooks) {
+  check_loop_config(cfg);
+  rl::TaskOptions task_options;
+  task_options.contact_forces = cfg.contact_forces;
+  auto task = rl::make_task(cfg.task, task_options);
+  const int obs_dim = task->obs_dim(), act_dim = task->act_dim();
+  std::vector<double> max_action(static_cast<std::size_t>(act_dim));
+  for (int i = 0; i < act_dim; ++i) {
+    const double lo = task->act_low()[static_cast<std::size_t>(i)], hi = task->act_high()[static_cast<std::size_t>(i)];
+    if (lo != -hi) throw std::runtime_error(cfg.task + ": the loop needs symmetric action bounds");
+    max_action[static_cast<std::size_t>(i)] = hi;
+  }
+  if (agent.actor().in() != obs_dim || agent.actor().out() != act_dim)
+    throw std::logic_error("train: the agent's networks do not fit the task");
+  rl::BatchEvaluator evaluator(*task, cfg.eval_episodes, cfg.eval_threads);
+
+  // Independent streams (common/random/rng.hpp): every consumer has its own.
+  rl::Rng explore_rng = rl::Rng::stream(run.seed, "exploration");
+  rl::Rng replay_rng = rl::Rng::stream(run.seed, "replay");
+  rl::Rng env_rng = rl::Rng::stream(run.seed, "env");
+  rl::Rng eval_rng = rl::Rng::stream(run.seed, "evaluation");
+  rl::ReplayBuffer buffer(obs_dim, act_dim, std::min(cfg.buffer_size, cfg.total_timesteps));
+  rl::Batch batch;
+
+  rl::CsvTable episodes({"step", "episode", "actor", "return", "length", "terminated"});
+  rl::CsvTable evaluations({"step", "actor", "episode", "return", "length"});
+  rl::CsvTable losses({"step", "critic_loss", "actor_loss", "q_mean", "gradient_step"});
+
+  // The loop's own state, all of it in the checkpoint.
+  std::int64_t step = 0, episode = 0, episode_length = 0, checkpoints_written = 0, resumes = 0;
+  double episode_return = 0, seconds_before = 0, last_online_mean = 0, last_target_mean = 0, best_online_mean = -1e300;
+  bool collecting_with_target = false;
+  ch06::TrainStats last_stats;
+  double last_actor_loss = 0;
+  std::vector<double> ou(static_cast<std::size_t>(act_dim), 0.0);
+  rl::TaskState task_state = task->state();  // sizes for the checkpoint
+
+  rl::CheckpointState state;
+  agent.checkpoint(state);
+  state.rng("exploration", explore_rng);
+  state.rng("replay", replay_rng);
+  state.rng("env", env_rng);
+  state.rng("evaluation", eval_rng);
+  state.i64("loop.step", step);
+  state.i64("loop.episode", episode);
+  state.i64("loop.episode_length", episode_length);
+  state.i64("loop.checkpoints", checkpoints_written);
+  state.i64("loop.resumes", resumes);
+  state.f64("loop.episode_return", episode_return);
+  state.f64("loop.seconds", seconds_before);
+  state.f64("loop.last_online_mean", last_online_mean);
+  state.f64("loop.last_target_mean", last_target_mean);
+  state.f64("loop.best_online_mean", best_online_mean);
+  state.f64("loop.last_actor_loss", last_actor_loss);
+  state.boolean("loop.collecting_with_target", collecting_with_target);
+  state.f64s("loop.ou", ou);
+  std::int64_t task_steps = 0, buffer_size = 0, buffer_next = 0;
+  bool task_done = true;
+  state.i64("task.steps", task_steps);
+  state.boolean("task.done", task_done);
+  state.f64("task.time", task_state.time);
+  state.f64s("task.qpos", task_state.qpos);
+  state.f64s("task.qvel", task_state.qvel);
+  state.f64s("task.act", task_state.act);
+  state.f64s("task.ctrl", task_state.ctrl);
+  state.f64s("task.qacc_warmstart", task_state.qacc_warmstart);
+  state.f64("task.x_before", task_state.x_before);
+  task_state.obs.assign(static_cast<std::size_t>(obs_dim), 0.0);
+  state.f64s("task.obs", task_state.obs);
+  state.i64("replay.size", buffer_size);
+  state.i64("replay.next", buffer_next);
+  if (hooks.checkpoint) hooks.checkpoint(state);
+
+  const fs::path checkpoint_dir = folder.file("checkpoints");
+  auto save_outputs = [&](const fs::path& dir) {
+    rl::write_file_atomic(dir / "episodes.csv", episodes.str());
+    rl::write_file_atomic(dir / "evaluations.csv", evaluations.str());
+    rl::write_file_atomic(dir / "losses.csv", losses.str());
+    if (hooks.files)
+      for (const auto& [name, text] : hooks.files()) rl::write_file_atomic(dir / name, text);
+  };
+
+  const auto start = Clock::now();
+  auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  auto write_checkpoint = [&] {
+    ++checkpoints_written;
+    // Copy into the registered vectors in place: the checkpoint holds pointers to their storage.
+    const rl::TaskState ts = task->state();
+    std::copy(ts.qpos.begin(), ts.qpos.end(), task_state.qpos.begin());
+    std::copy(ts.qvel.begin(), ts.qvel.end(), task_state.qvel.begin());
+    std::copy(ts.act.begin(), ts.act.end(), task_state.act.begin());
+    std::copy(ts.ctrl.begin(), ts.ctrl.end(), task_state.ctrl.begin());
+    std::copy(ts.qacc_warmstart.begin(), ts.qacc_warmstart.end(), task_state.qacc_warmstart.begin());
+    std::copy(ts.obs.begin(), ts.obs.end(), task_state.obs.begin());
+    task_state.time = ts.time;
+    task_state.x_before = ts.x_before;
+    task_steps = ts.steps;
+    task_done = ts.done;
+    buffer_size = buffer.size();
+    buffer_next = buffer.next_index();
+    const double saved_seconds = seconds_before;
+    seconds_before = elapsed();
+    fs::create_directories(checkpoint_dir);
+    const fs::path tmp = checkpoint_dir / fmt::format(".tmp_step_{}", step);
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    state.save(tmp / "state.bin");
+    static int written_here = 0;
+    if (++written_here == crash_in_checkpoint()) std::_Exit(3);  // a kill in the middle of a checkpoint
+    rl::nn::save_tensors(tmp / "replay.bin", buffer.tensors());
+    save_outputs(tmp);
+    const fs::path final_dir = checkpoint_dir / fmt::format("step_{}", step);
+    fs::remove_all(final_dir);
+    fs::rename(tmp, final_dir);  // the checkpoint exists, complete, from here on
+    for (const auto& entry : fs::directory_iterator(checkpoint_dir))
+      if (entry.path() != final_dir) fs::remove_all(entry.path());
+    seconds_before = saved_seconds;
+    save_outputs(folder.path());  // the results so far, for plots of a run in progress
+  };
+
+  // Resume: the latest complete checkpoint, if any (otherwise the run starts over, which gives
+  // the same files).
+  bool resumed = false;
+  if (folder.resumed()) {
+    std::int64_t saved_step = -1;
+    const fs::path latest = latest_checkpoint(checkpoint_dir, saved_step);
+    if (!latest.empty()) {
+      state.load(latest / "state.bin");
+      buffer.restore_extent(buffer_size, buffer_next);
+      rl::nn::load_tensors(latest / "replay.bin", buffer.tensors());
+      episodes.restore(rl::read_file(latest / "episodes.csv"));
+      evaluations.restore(rl::read_file(latest / "evaluations.csv"));
+      losses.restore(rl::read_file(latest / "losses.csv"));
+      if (hooks.restore_file)
+        for (const auto& entry : fs::directory_iterator(latest)) {
+          const std::string name = entry.path().filename().string();
+          if (name != "state.bin" && name != "replay.bin" && name != "episodes.csv" && name != "evaluations.csv" &&
+              name != "losses.csv")
+            hooks.restore_file(name, rl::read_file(entry.path()));
+        }
+      task_state.steps = static_cast<int>(task_steps);
+      task_state.done = task_done;
+      task->set_state(task_state);
+      ++resumes;
+      resumed = true;
+      if (!run.quiet) fmt::print("resuming {} from its checkpoint at step {}\n", folder.path().string(), step);
+    }
+    if (fs::is_directory(checkpoint_dir))
+      for (const auto& entry : fs::directory_iterator(checkpoint_dir))
+        if (entry.path().filename().string().rfind(".tmp_", 0) == 0) fs::remove_all(entry.path());
+  }
+
+  // Deterministic evaluation of one actor: eval_episodes episodes on the evaluator's copies.
+  auto evaluate_actor = [&](rl::nn::Mlp& actor) {
+    return evaluator.run(
+        [&](Eigen::Map<const Eigen::MatrixXf> obs, Eigen::Map<Eigen::MatrixXf> act) {
+          const rl::nn::MatrixMap a = actor.forward(obs);
+          for (Eigen::Index j = 0; j < act.cols(); ++j)
+            for (Eigen::Index i = 0; i < act.rows(); ++i)
+              act(i, j) = static_cast<float>(static_cast<double>(a(i, j)) * max_action[static_cast<std::size_t>(i)]);
+        },
+        eval_rng);
+  };
+  auto evaluate = [&] {
+    auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
+      double s = 0;
+      for (const auto& e : r) s += e.ret;
+      return r.empty() ? 0.0 : s / static_cast<double>(r.size());
+    };
+    const auto online = evaluate_actor(agent.actor());
+    for (std::size_t i = 0; i < online.size(); ++i)
+      evaluations.row(step, "online", i, online[i].ret, online[i].length);
+    std::vector<rl::EpisodeResult> target;
+    if (cfg.eval_target) {
+      target = evaluate_actor(agent.actor_target());
+      for (std::size_t i = 0; i < target.size(); ++i)
+        evaluations.row(step, "target", i, target[i].ret, target[i].length);
+    }
+    last_online_mean = mean_of(online);
+    last_target_mean = mean_of(target);
+    best_online_mean = std::max(best_online_mean, last_online_mean);
+    if (hooks.after_evaluation) hooks.after_evaluation(step, online, target);
+  };
+
+  auto start_episode = [&] {
+    task->reset(env_rng);
+    std::fill(ou.begin(), ou.end(), 0.0);
+    collecting_with_target = hooks.collect_with_target ? hooks.collect_with_target(episode) : false;
+  };
+
+  if (!resumed) {
+    evaluate();  // step 0: the untrained actor, as the TD3 curves start
+    start_episode();
+  }
+
+  rl::nn::Matrix obs_column(obs_dim, 1);
+  std::vector<float> action(static_cast<std::size_t>(act_dim)), obs_f(static_cast<std::size_t>(obs_dim)),
+      next_obs_f(static_cast<std::size_t>(obs_dim));
+  std::vector<double> env_action(static_cast<std::size_t>(act_dim));
+  auto learn = [&](std::int64_t iterations) {
+    for (std::int64_t k = 0; k < iterations; ++k) {
+      buffer.sample(cfg.batch_size, replay_rng, batch);
+      last_stats = agent.train(batch);
+      if (last_stats.actor_updated) last_actor_loss = last_stats.actor_loss;
+      if (agent.iterations() % cfg.log_losses_every == 0)
+        losses.row(step, last_stats.critic_loss, last_actor_loss, last_stats.q_mean, agent.iterations());
+    }
+  };
+
+  rl::Progress progress(algo + " " + cfg.task, static_cast<std::uint64_t>(cfg.total_timesteps), !run.quiet);
+  while (step < cfg.total_timesteps) {
+    // (act)
+    const std::vector<double>& o = task->observation();
+    for (int i = 0; i < obs_dim; ++i) obs_f[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
+    if (step < cfg.random_steps) {
+      for (auto& a : action) a = static_cast<float>(explore_rng.uniform(-1.0, 1.0));
+    } else {
+      for (int i = 0; i < obs_dim; ++i) obs_column(i, 0) = obs_f[static_cast<std::size_t>(i)];
+      rl::nn::Mlp& behaviour = collecting_with_target ? agent.actor_target() : agent.actor();
+      const rl::nn::MatrixMap pi = behaviour.forward(obs_column);
+      for (int i = 0; i < act_dim; ++i) {
+        auto& n = ou[static_cast<std::size_t>(i)];
+        if (cfg.exploration == "ou") n += -cfg.ou_theta * n + cfg.ou_sigma * explore_rng.normal();
+        else n = cfg.exploration_noise * explore_rng.normal();
+        action[static_cast<std::size_t>(i)] = std::clamp(pi(i, 0) + static_cast<float>(n), -1.0f, 1.0f);
+      }
+    }
+    // (step)
+    for (int i = 0; i < act_dim; ++i)
+      env_action[static_cast<std::size_t>(i)] = static_cast<double>(action[static_cast<std::size_t>(i)]) * max_action[static_cast<std::size_t>(i)];
+    const rl::StepResult r = task->step(std::span<const double>(env_action));
+    ++step;
+    ++episode_length;
+    episode_return += r.reward;
+    const std::vector<double>& o2 = task->observation();
+    for (int i = 0; i < obs_dim; ++i) next_obs_f[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+    // (store): a time-limit end is not terminal, unless --timeout-terminal says so.
+    const bool terminal = r.terminated || (r.truncated && cfg.timeout_terminal);
+    buffer.add(obs_f, action, static_cast<float>(r.reward), next_obs_f, terminal, r.truncated);
+    // (learn)
+    if (cfg.train_schedule == "step" && step > cfg.learning_starts) learn(1);
+    if (r.terminated || r.truncated) {
+      const char* actor = step <= cfg.random_steps ? "random" : (collecting_with_target ? "target" : "online");
+      episodes.row(step, episode, actor, episode_return, episode_length, int(r.terminated));
+      if (cfg.train_schedule == "episode" && step > cfg.learning_starts) learn(episode_length);
+      ++episode;
+      episode_return = 0;
+      episode_length = 0;
+      start_episode();
+    }
+    // (evaluate)
+    if (step % cfg.eval_freq == 0) evaluate();
+    progress.update(static_cast<std::uint64_t>(step), last_online_mean);
+    // (checkpoint)
+    if (step % cfg.checkpoint_freq == 0 && step < cfg.total_timesteps) write_checkpoint();
+  }
+  if (step % cfg.eval_freq != 0) evaluate();  // the final actors, if the last step was not an evaluation
+  progress.finish();
+
+  save_outputs(folder.path());
+  nlohmann::json summary;
+  summary["algorithm"] = algo;
+  summary["task"] = cfg.task;
+  summary["environment_steps"] = step;
+  summary["gradient_steps"] = agent.iterations();
+  summary["episodes"] = episode;
+  summary["final_eval_online"] = last_online_mean;
+  summary["final_eval_target"] = last_target_mean;
+  summary["best_eval_online"] = best_online_mean;
+  summary["wall_seconds"] = elapsed();
+  summary["steps_per_second"] = static_cast<double>(step) / elapsed();
+  summary["resumed"] = resumes;
+  if (hooks.summary) hooks.summary(summary);
+  folder.save("summary.json", summary);
+  fs::remove_all(checkpoint_dir);  // a finished run needs no checkpoint
+}
+
+}  // namespace ch06

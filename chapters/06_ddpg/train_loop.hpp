@@ -1,0 +1,79 @@
+// The off-policy training loop of chapters 06, 07 and 09: act, store, learn, evaluate, checkpoint.
+//
+//   for step = 1 .. total_timesteps:
+//     a = uniform in [-1, 1]^n               while step <= random_steps           (act)
+//       = clip(pi(s) + noise, -1, 1)         after                                 (act)
+//     s', r, terminated, truncated = task.step(max_action * a)                     (step)
+//     buffer.add(s, a, r, s', terminated)    a time-limit end bootstraps            (store)
+//     one gradient step per environment step once step > learning_starts,         (learn)
+//       or, with train_schedule = episode, episode_length steps at each episode's end
+//     every eval_freq steps: eval_episodes deterministic episodes of the online   (evaluate)
+//       actor and of the target actor, on their own task copies and streams
+//     every checkpoint_freq steps: save everything needed to continue bit for bit (checkpoint)
+//
+// Outputs (shared/INTERFACES.md): episodes.csv, evaluations.csv, losses.csv, summary.json, and
+// checkpoints/step_<N>/ (not committed). A run killed at any moment continues with --resume from
+// its latest checkpoint; its CSV files then equal an uninterrupted run's, byte for byte.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "06_ddpg/agent.hpp"
+#include "io/cli.hpp"
+#include "io/run_folder.hpp"
+#include "rl/evaluation.hpp"
+
+namespace ch06 {
+
+struct LoopConfig {
+  std::string task = "Hopper";             // one of the six MuJoCo tasks
+  std::int64_t total_timesteps = 1000000;  // environment steps (evaluation steps not counted)
+  std::int64_t random_steps = 10000;       // uniform random actions for the first steps
+  std::int64_t learning_starts = 10000;    // environment steps before the first gradient step
+  std::int64_t buffer_size = 1000000;      // replay capacity (FIFO)
+  int batch_size = 256;                    // transitions per gradient step
+  std::string exploration = "gaussian";    // gaussian: N(0, exploration_noise^2); ou: Ornstein-Uhlenbeck
+  double exploration_noise = 0.1;          // sigma of the exploration noise, in [-1, 1] action units
+  double ou_theta = 0.15;                  // OU mean reversion (original DDPG)
+  double ou_sigma = 0.2;                   // OU noise scale (original DDPG)
+  std::string train_schedule = "step";     // step: 1 update per env step; episode: episode_length updates at its end
+  bool timeout_terminal = false;           // store time-limit ends as terminal (errata 9; default bootstraps)
+  bool contact_forces = true;              // Ant: cfrc_ext via mj_rnePostConstraint (chapter 05)
+  std::int64_t eval_freq = 5000;           // environment steps between evaluations
+  int eval_episodes = 10;                  // deterministic episodes per actor per evaluation
+  bool eval_target = true;                 // also evaluate the target actor (Appendix C)
+  int eval_threads = 1;                    // threads that step the evaluation copies
+  std::int64_t checkpoint_freq = 50000;    // environment steps between checkpoints
+  int log_losses_every = 1000;             // gradient steps between rows of losses.csv
+};
+
+// Registers the loop's settings on the command line (flag names from shared/INTERFACES.md).
+void add_loop_settings(rl::Cli& cli, LoopConfig& cfg);
+
+// What chapter 09 adds to the loop; chapters 06-07 leave these empty.
+struct LoopHooks {
+  // Which actor collects the next episode (true: the target actor). Called at every reset.
+  std::function<bool(std::int64_t episode)> collect_with_target;
+  // After each evaluation, with both actors' returns (target empty if not evaluated).
+  std::function<void(std::int64_t step, const std::vector<rl::EpisodeResult>& online,
+                     const std::vector<rl::EpisodeResult>& target)> after_evaluation;
+  // Extra state for checkpoints, and extra lines for summary.json.
+  std::function<void(rl::CheckpointState&)> checkpoint;
+  std::function<void(nlohmann::json&)> summary;
+  // Extra files to write beside the CSVs at every checkpoint and at the end (name, text).
+  std::function<std::vector<std::pair<std::string, std::string>>()> files;
+  std::function<void(const std::string& name, const std::string& text)> restore_file;
+};
+
+// Runs (or, with run.resume, continues) the loop in `folder`. `algo` names the algorithm in
+// progress lines and summary.json.
+void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
+           const std::string& algo, const LoopHooks& hooks = {});
+
+// Checks the loop's settings against each other and the task; throws rl::UsageError.
+void check_loop_config(const LoopConfig& cfg);
+
+}  // namespace ch06

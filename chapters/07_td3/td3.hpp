@@ -1,0 +1,67 @@
+// TD3 (Fujimoto et al. 2018): DDPG (chapter 06) with three changes.
+//   target policy smoothing: a' = clip(pi_theta-(s') + clip(eps, -c, c), -1, 1), eps ~ N(0, sigma^2)   (7.1)
+//   clipped double Q:        y = r + gamma (1 - terminated) min(Q_phi1-(s', a'), Q_phi2-(s', a'))      (7.2)
+//   delayed updates:         the actor and all targets change once every d critic steps               (7.3)
+// Both critics regress onto the same y; the actor climbs Q_phi1 (chapter 06's actor_update).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "06_ddpg/ddpg.hpp"
+
+namespace ch07 {
+
+using ch06::Matrix;
+
+struct Td3Config {
+  ch06::DdpgConfig base;            // networks, learning rates, gamma, tau (sfujim/TD3 defaults)
+  double policy_noise = 0.2;        // sigma of the target smoothing noise (in [-1, 1] action units)
+  double noise_clip = 0.5;          // c: the noise is clipped to [-c, c]
+  int policy_frequency = 2;         // d: critic steps per actor step
+  std::string target_noise = "gaussian";  // gaussian: clip(N(0, sigma^2), -c, c); beta: (2 Beta(4,4) - 1) c (the C-TD3 code)
+};
+
+// eq. (7.1): out = clip(target_action + clip(noise, -noise_clip, noise_clip), -1, 1); all (act x B).
+// `noise` holds the raw draws (already scaled by sigma). Exercise 7.1.
+void smoothed_target_action(const rl::nn::ConstRef& target_action, const Matrix& noise, double noise_clip, Matrix& out);
+
+// eq. (7.2): y = r + gamma (1 - terminated) min(q1, q2); all (1 x B). Exercise 7.2.
+void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& q1,
+                             const rl::nn::ConstRef& q2, double gamma, Matrix& y);
+
+// eq. (7.3): whether critic step number `iteration` (counted from 1) also updates the actor and
+// the targets. Exercise 7.3.
+bool policy_update_due(std::int64_t iteration, int policy_frequency);
+
+class Td3 final : public ch06::Agent {
+ public:
+  Td3(int obs_dim, int act_dim, const Td3Config& config, rl::Rng& init_rng, rl::Rng noise_rng);
+  rl::nn::Mlp& actor() override { return actor_; }
+  rl::nn::Mlp& actor_target() override { return actor_target_; }
+  ch06::Critic& critic(int i) { return i == 0 ? critic1_ : critic2_; }
+  ch06::Critic& critic_target(int i) { return i == 0 ? critic1_target_ : critic2_target_; }
+  ch06::TrainStats train(const rl::Batch& batch) override;
+  std::int64_t iterations() const override { return iterations_; }
+  void checkpoint(rl::CheckpointState& state) override;
+  // Chapter 09 keeps the target actor still after its warm-up: then train() leaves it alone.
+  void set_actor_target_polyak(bool on) { actor_target_polyak_ = on; }
+
+ private:
+  void draw_target_noise(Eigen::Index rows, Eigen::Index cols);
+  Td3Config config_;
+  rl::nn::Mlp actor_, actor_target_;
+  ch06::Critic critic1_, critic2_, critic1_target_, critic2_target_;
+  rl::nn::Adam actor_adam_;
+  ch06::CriticOptimizer critic1_opt_, critic2_opt_;
+  rl::Rng noise_rng_;  // the target smoothing noise
+  Matrix noise_, next_a_, y_;
+  std::int64_t iterations_ = 0;
+  bool actor_target_polyak_ = true;
+};
+
+// One draw of Beta(a, b) for whole a, b >= 1: X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b), each
+// a sum of exponentials. Exact, and our own stream (no <random> distribution).
+double beta_integer(rl::Rng& rng, int a, int b);
+
+}  // namespace ch07

@@ -1,0 +1,99 @@
+// The TD3 agent: twin critics, target smoothing, delayed actor and target updates (sfujim/TD3's train()).
+#include <cmath>
+
+#include "07_td3/td3.hpp"
+#include "nn/params.hpp"
+
+namespace ch07 {
+
+double beta_integer(rl::Rng& rng, int a, int b) {
+  auto gamma = [&rng](int k) {
+    double s = 0;
+    for (int i = 0; i < k; ++i) s -= std::log1p(-rng.uniform());  // Exp(1): -log(1 - U), U in [0, 1)
+    return s;
+  };
+  const double x = gamma(a), y = gamma(b);
+  return x / (x + y);
+}
+
+namespace {
+rl::nn::AdamConfig adam_config(double lr, double weight_decay = 0.0) {
+  rl::nn::AdamConfig c;
+  c.learning_rate = lr;
+  c.weight_decay = weight_decay;
+  return c;
+}
+}  // namespace
+
+Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, rl::Rng& init_rng, rl::Rng noise_rng)
+    : config_(config),
+      actor_(ch06::make_actor(obs_dim, act_dim, config.base.hidden, config.base.init, init_rng)),
+      actor_target_(actor_),
+      critic1_(obs_dim, act_dim, config.base.hidden, config.base.action_layer),
+      critic2_(critic1_),
+      critic1_target_(critic1_),
+      critic2_target_(critic1_),
+      actor_adam_(actor_.parameters().size(), adam_config(config.base.actor_learning_rate)),
+      critic1_opt_(critic1_, adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
+      critic2_opt_(critic1_, adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
+      noise_rng_(noise_rng) {
+  ch06::init_critic(critic1_, config.base.init, init_rng);
+  ch06::init_critic(critic2_, config.base.init, init_rng);  // independent of critic 1
+  rl::nn::hard_copy(actor_target_, actor_);
+  ch06::hard_copy(critic1_target_, critic1_);
+  ch06::hard_copy(critic2_target_, critic2_);
+}
+
+void Td3::draw_target_noise(Eigen::Index rows, Eigen::Index cols) {
+  auto noise = rl::nn::columns(noise_, rows, cols);
+  if (config_.target_noise == "beta") {
+    // The C-TD3 authors' code: (2 Beta(4, 4) - 1) * noise_clip, bounded in (-c, c) (std c/3).
+    for (Eigen::Index i = 0; i < noise.size(); ++i)
+      noise(i) = static_cast<float>((2.0 * beta_integer(noise_rng_, 4, 4) - 1.0) * config_.noise_clip);
+  } else {
+    const double sigma = config_.policy_noise;
+    for (Eigen::Index i = 0; i < noise.size(); ++i) noise(i) = static_cast<float>(sigma * noise_rng_.normal());
+  }
+}
+
+ch06::TrainStats Td3::train(const rl::Batch& b) {
+  ++iterations_;
+  ch06::TrainStats stats;
+  const Eigen::Index batch = b.obs.cols(), act = b.actions.rows();
+  // eq. (7.1): smoothed target actions.
+  draw_target_noise(act, batch);
+  const rl::nn::MatrixMap target_a = actor_target_.forward(b.next_obs);
+  smoothed_target_action(target_a, noise_.leftCols(batch), config_.noise_clip, next_a_);
+  // eq. (7.2): the clipped double-Q target, shared by both critics.
+  const rl::nn::MatrixMap q1 = critic1_target_.forward(b.next_obs, next_a_);
+  const rl::nn::MatrixMap q2 = critic2_target_.forward(b.next_obs, next_a_);
+  clipped_double_q_target(b.rewards, b.terminated, q1, q2, config_.base.gamma, y_);
+  const float loss1 = ch06::critic_update(critic1_, critic1_opt_, b.obs, b.actions, y_, &stats.q_mean);
+  const float loss2 = ch06::critic_update(critic2_, critic2_opt_, b.obs, b.actions, y_);
+  stats.critic_loss = 0.5f * (loss1 + loss2);
+  // eq. (7.3): every d-th step, the actor climbs Q1, then the targets follow.
+  if (!policy_update_due(iterations_, config_.policy_frequency)) return stats;
+  ch06::Critic& through = config_.base.actor_through_target_critic ? critic1_target_ : critic1_;
+  stats.actor_loss = ch06::actor_update(actor_, actor_adam_, through, b.obs);
+  stats.actor_updated = true;
+  const auto tau = static_cast<float>(config_.base.tau);
+  if (actor_target_polyak_) rl::nn::polyak_update(actor_target_, actor_, tau);
+  ch06::polyak_update(critic1_target_, critic1_, tau);
+  ch06::polyak_update(critic2_target_, critic2_, tau);
+  return stats;
+}
+
+void Td3::checkpoint(rl::CheckpointState& state) {
+  state.network(actor_, "actor.");
+  state.adam(actor_adam_, "actor.");
+  state.network(actor_target_, "actor_target.");
+  ch06::checkpoint_critic(state, critic1_, &critic1_opt_, "critic1.");
+  ch06::checkpoint_critic(state, critic2_, &critic2_opt_, "critic2.");
+  ch06::checkpoint_critic(state, critic1_target_, nullptr, "critic1_target.");
+  ch06::checkpoint_critic(state, critic2_target_, nullptr, "critic2_target.");
+  state.rng("td3.target_noise", noise_rng_);
+  state.i64("td3.iterations", iterations_);
+  state.boolean("td3.actor_target_polyak", actor_target_polyak_);
+}
+
+}  // namespace ch07
