@@ -8,7 +8,7 @@
 # About 1 hour on a 2-core machine; HOPPER_STEPS=... and SEEDS_HOPPER="1 2 3" change the Hopper part.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/release/bin
+bin=${RL_BIN:-build/release/bin}  # RL_BIN: a copy of the binaries, so a rebuild cannot change a sweep midway
 hopper_steps=${HOPPER_STEPS:-300000}
 seeds_hopper=${SEEDS_HOPPER:-1 2}
 one() {  # one EXE ALGO TASK PRESET SEED STEPS

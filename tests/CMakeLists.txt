@@ -29,12 +29,20 @@ target_link_libraries(test_tasks PRIVATE rl_doctest_main solutions_05_mujoco_tas
 add_test(NAME unit_tasks COMMAND test_tasks)
 set_tests_properties(unit_tasks PROPERTIES LABELS "unit")
 
+# DDPG and TD3 beyond their exercises, and the checkpoint machinery.
+add_executable(test_actor_critic unit/test_actor_critic.cpp)
+target_link_libraries(test_actor_critic PRIVATE rl_doctest_main solutions_07_td3)
+add_test(NAME unit_actor_critic COMMAND test_actor_critic)
+set_tests_properties(unit_actor_critic PROPERTIES LABELS "unit")
+
 # The exercise tests: one file per chapter, built against solutions/ and against exercises/.
 rl_exercise_tests(ch01 01_value_iteration SOURCES exercises/ch01_value_iteration.cpp)
 rl_exercise_tests(ch02 02_policy_iteration SOURCES exercises/ch02_policy_iteration.cpp)
 rl_exercise_tests(ch03 03_neural_networks SOURCES exercises/ch03_neural_networks.cpp)
 rl_exercise_tests(ch04 04_dqn SOURCES exercises/ch04_dqn.cpp)
 rl_exercise_tests(ch05 05_mujoco_tasks SOURCES exercises/ch05_mujoco_tasks.cpp)
+rl_exercise_tests(ch06 06_ddpg SOURCES exercises/ch06_ddpg.cpp)
+rl_exercise_tests(ch07 07_td3 SOURCES exercises/ch07_td3.cpp)
 
 # The exercise system: exercises/ is what solutions/ generates; every shipped exercise fails;
 # every solution passes (the checker itself runs the tests, as a learner would).

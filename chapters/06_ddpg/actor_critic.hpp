@@ -10,7 +10,9 @@
 // max_action when it steps the task.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "nn/adam.hpp"
@@ -39,9 +41,10 @@ class Critic {
   rl::nn::ConstRef action_gradient(const rl::nn::ConstRef& dq);
 
   void zero_grad();
-  // The networks that hold the parameters: one (action at the input) or two.
-  std::vector<rl::nn::Mlp*> nets();
-  std::vector<const rl::nn::Mlp*> nets() const;
+  // The networks that hold the parameters: one (action at the input) or two. (A span over a
+  // member array: a training step allocates nothing.)
+  std::span<rl::nn::Mlp* const> nets() { return {nets_.data(), count_}; }
+  std::span<const rl::nn::Mlp* const> nets() const { return {const_nets_.data(), count_}; }
   int action_layer() const { return first_ ? 1 : 0; }
 
  private:
@@ -49,6 +52,10 @@ class Critic {
   std::unique_ptr<rl::nn::Mlp> first_;  // s -> h1, only when the action enters at layer 2
   rl::nn::Mlp head_;                    // (s or h1, a) -> Q
   Matrix input_;                        // the head's input, (in x B)
+  void link();                          // fills nets_ and const_nets_
+  std::array<rl::nn::Mlp*, 2> nets_{};
+  std::array<const rl::nn::Mlp*, 2> const_nets_{};
+  std::size_t count_ = 0;
 };
 
 // One Adam optimiser per network of a critic.

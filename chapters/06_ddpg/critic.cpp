@@ -31,13 +31,23 @@ Critic::Critic(int obs_dim, int act_dim, const std::vector<int>& hidden, int act
   if (action_layer != 0 && action_layer != 1) throw std::invalid_argument("Critic: action_layer must be 0 or 1");
   if (action_layer == 1 && hidden.size() < 2)
     throw std::invalid_argument("Critic: the action can enter at the second layer only with two hidden layers or more");
+  link();
+}
+
+void Critic::link() {
+  count_ = 0;
+  if (first_) nets_[count_++] = first_.get();
+  nets_[count_++] = &head_;
+  for (std::size_t i = 0; i < count_; ++i) const_nets_[i] = nets_[i];
 }
 
 Critic::Critic(const Critic& other)
     : obs_dim_(other.obs_dim_),
       act_dim_(other.act_dim_),
       first_(other.first_ ? std::make_unique<rl::nn::Mlp>(*other.first_) : nullptr),
-      head_(other.head_) {}
+      head_(other.head_) {
+  link();
+}
 
 MatrixMap Critic::forward(const Matrix& s, const rl::nn::ConstRef& a) {
   const Eigen::Index batch = s.cols();
@@ -70,16 +80,6 @@ rl::nn::ConstRef Critic::action_gradient(const rl::nn::ConstRef& dq) {
 
 void Critic::zero_grad() {
   for (auto* net : nets()) net->zero_grad();
-}
-
-std::vector<rl::nn::Mlp*> Critic::nets() {
-  if (first_) return {first_.get(), &head_};
-  return {&head_};
-}
-
-std::vector<const rl::nn::Mlp*> Critic::nets() const {
-  if (first_) return {first_.get(), &head_};
-  return {&head_};
 }
 
 CriticOptimizer::CriticOptimizer(const Critic& critic, const rl::nn::AdamConfig& config) {

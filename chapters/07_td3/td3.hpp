@@ -24,7 +24,8 @@ struct Td3Config {
 
 // eq. (7.1): out = clip(target_action + clip(noise, -noise_clip, noise_clip), -1, 1); all (act x B).
 // `noise` holds the raw draws (already scaled by sigma). Exercise 7.1.
-void smoothed_target_action(const rl::nn::ConstRef& target_action, const Matrix& noise, double noise_clip, Matrix& out);
+void smoothed_target_action(const rl::nn::ConstRef& target_action, const rl::nn::ConstRef& noise, double noise_clip,
+                            Matrix& out);
 
 // eq. (7.2): y = r + gamma (1 - terminated) min(q1, q2); all (1 x B). Exercise 7.2.
 void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& q1,

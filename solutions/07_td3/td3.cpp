@@ -5,7 +5,7 @@
 
 namespace ch07 {
 
-void smoothed_target_action(const rl::nn::ConstRef& target_action, const Matrix& noise, double noise_clip,
+void smoothed_target_action(const rl::nn::ConstRef& target_action, const rl::nn::ConstRef& noise, double noise_clip,
                             Matrix& out) {
   out.resize(target_action.rows(), target_action.cols());
   // EXERCISE 7.1 BEGIN: target policy smoothing, eq. (7.1)

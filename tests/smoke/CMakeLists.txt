@@ -161,3 +161,45 @@ rl_smoke(tasks_short_actions RC 2 ONE_LINE STDERR_REGEX "short_actions.csv:1: 2 
          COMMAND ${tasks} rollout Hopper --actions ${data}/short_actions.csv)
 rl_smoke(tasks_missing_actions RC 2 ONE_LINE STDERR_REGEX "cannot open" COMMAND ${tasks} rollout Hopper --actions /nonexistent.csv)
 rl_smoke(tasks_no_subcommand RC 2 ONE_LINE COMMAND ${tasks})
+
+# Chapters 06 and 07: short runs on small networks, reproduction, bad input, and resume after a
+# crash in the middle of a checkpoint and after SIGKILL at arbitrary moments.
+set(short --total-timesteps 1500 --random-steps 300 --learning-starts 300 --eval-freq 500 --eval-episodes 2
+          --hidden 32,32 --batch-size 32 --checkpoint-freq 400)
+foreach(exe ch06_ddpg ch07_td3)
+  set(bin $<TARGET_FILE:${exe}>)
+  set(out ${scratch}/${exe})
+  rl_smoke(${exe}_help RC 0 STDOUT_REGEX "--preset" COMMAND ${bin} --help)
+  rl_smoke(${exe}_run RC 0 CLEAN ${out} FOLDER ${out} FILES episodes.csv evaluations.csv losses.csv summary.json config.toml
+           COMMAND ${bin} --task Hopper ${short} --out ${out} --quiet)
+  rl_smoke(${exe}_config_reproduces RC 0 CLEAN ${out}_again FOLDER ${out}_again FILES episodes.csv evaluations.csv losses.csv
+           SAME_AS ${out} DEPENDS smoke_${exe}_run COMMAND ${bin} --config ${out}/config.toml --out ${out}_again --quiet)
+  rl_smoke(${exe}_resume_finished RC 0 STDOUT_REGEX "is a complete run" DEPENDS smoke_${exe}_config_reproduces
+           COMMAND ${bin} --out ${out} --resume)
+  rl_smoke(${exe}_ant RC 0 CLEAN ${out}_ant FOLDER ${out}_ant FILES summary.json
+           COMMAND ${bin} --task Ant --total-timesteps 400 --random-steps 100 --learning-starts 100 --eval-freq 400
+                   --eval-episodes 1 --hidden 16 --batch-size 16 --out ${out}_ant --quiet)
+  rl_smoke(${exe}_bad_task RC 2 ONE_LINE STDERR_REGEX "--task.*allowed: Hopper" ABSENT ${out}_bad
+           COMMAND ${bin} --task CartPole --out ${out}_bad)
+  rl_smoke(${exe}_bad_preset RC 2 ONE_LINE STDERR_REGEX "--preset" ABSENT ${out}_bad COMMAND ${bin} --preset fast --out ${out}_bad)
+  rl_smoke(${exe}_bad_tau RC 2 ONE_LINE STDERR_REGEX "--tau.*allowed" ABSENT ${out}_bad COMMAND ${bin} --tau 1.5 --out ${out}_bad)
+  rl_smoke(${exe}_bad_hidden RC 2 ONE_LINE STDERR_REGEX "--hidden" ABSENT ${out}_bad COMMAND ${bin} --hidden 64,x --out ${out}_bad)
+  rl_smoke(${exe}_bad_buffer RC 2 ONE_LINE STDERR_REGEX "--buffer-size" ABSENT ${out}_bad
+           COMMAND ${bin} --buffer-size 10 --batch-size 64 --out ${out}_bad)
+  foreach(mode crash kill)
+    add_test(NAME smoke_${exe}_resume_after_${mode}
+             COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;Hopper;--total-timesteps;3000;--random-steps;500;--learning-starts;500;--eval-freq;1000;--eval-episodes;3;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
+                     -DOUT=${scratch}/${exe}_${mode} -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
+    set_tests_properties(smoke_${exe}_resume_after_${mode} PROPERTIES LABELS "smoke")
+  endforeach()
+endforeach()
+rl_smoke(ch06_ddpg_original RC 0 CLEAN ${scratch}/ch06_original FOLDER ${scratch}/ch06_original FILES summary.json
+         COMMAND $<TARGET_FILE:ch06_ddpg> --preset ddpg-original --task InvertedPendulum ${short} --out ${scratch}/ch06_original --quiet)
+rl_smoke(ch07_td3_2018_episode_beta RC 0 CLEAN ${scratch}/ch07_2018 FOLDER ${scratch}/ch07_2018 FILES summary.json
+         COMMAND $<TARGET_FILE:ch07_td3> --preset td3-2018 --train-schedule episode --target-noise beta --task InvertedPendulum
+                 ${short} --out ${scratch}/ch07_2018 --quiet)
+# (A long run opens its folder before it trains, so that it can be resumed; hence CLEAN, not ABSENT.)
+rl_smoke(ch06_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 6\\.[12] is not implemented yet" CLEAN ${scratch}/mine06
+         COMMAND $<TARGET_FILE:ch06_ddpg_mine> --task Hopper ${short} --out ${scratch}/mine06 --quiet)
+rl_smoke(ch07_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 7\\.[123] is not implemented yet" CLEAN ${scratch}/mine07
+         COMMAND $<TARGET_FILE:ch07_td3_mine> --task Hopper ${short} --out ${scratch}/mine07 --quiet)

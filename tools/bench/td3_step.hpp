@@ -1,16 +1,12 @@
-// The TD3 training step that bench_td3_update times (sfujim/TD3's train()): target actions with
-// clipped smoothing noise, both target critics and their minimum, both critics' MSE updates, and
-// every `policy_frequency`-th step the actor update through critic 1 and Polyak updates of the
-// three targets. The batch is fixed random data: the benchmark measures the update, not sampling.
-// NOTE: chapter 07 implements TD3 for real; this file is the benchmark's own composition of the
-// network layer, with the same products in the same order.
+// The TD3 training step that bench_td3_update times: chapter 07's own update (ch07::Td3::train,
+// sfujim/TD3's train()) on a fixed random batch, so the benchmark measures the update the
+// training loop runs, not a copy of it. Also the list of its matrix products, for the GEMM limit.
 #pragma once
 
 #include <vector>
 
-#include "nn/adam.hpp"
-#include "nn/mlp.hpp"
-#include "random/rng.hpp"
+#include "07_td3/td3.hpp"
+#include "rl/replay_buffer.hpp"
 
 namespace rl::bench {
 
@@ -32,14 +28,9 @@ class Td3Step {
   const std::vector<Gemm>& gemms() const { return gemms_; }
 
  private:
-  int obs_, act_, batch_;
-  long it_ = 0;
   Rng rng_;
-  nn::Mlp actor_, actor_target_, critic1_, critic2_, critic1_target_, critic2_target_;
-  nn::Adam actor_adam_, critic1_adam_, critic2_adam_;
-  nn::Matrix s_, a_, r_, s2_, not_done_;  // the batch: (obs x B), (act x B), (1 x B), (obs x B), (1 x B)
-  nn::Matrix sa_, next_sa_, pi_sa_;       // critic inputs (obs + act x B)
-  nn::Matrix noise_, y_, grad_, dq_;
+  ch07::Td3 agent_;
+  Batch batch_;  // fixed random data: (obs x B), (act x B), (1 x B), (obs x B), (1 x B)
   std::vector<Gemm> gemms_;
 };
 

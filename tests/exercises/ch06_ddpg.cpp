@@ -1,0 +1,112 @@
+// Chapter 06 exercise tests: 6.1 the critic target, 6.2 the actor update through the critic's
+// action gradient (checked against finite differences of an independent double-precision forward
+// pass of actor and critic together). Built against solutions/ and exercises/.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "06_ddpg/ddpg.hpp"
+#include "nn/params.hpp"
+
+using ch06::Matrix;
+
+namespace {
+
+// y = W x + b through every layer of `net`, in double, with ReLU between and `out` at the end.
+Eigen::MatrixXd forward_double(const rl::nn::Mlp& net, const Eigen::MatrixXd& x, bool tanh_out) {
+  Eigen::MatrixXd h = x;
+  for (std::size_t i = 0; i < net.depth(); ++i) {
+    const auto& l = net.layer(i);
+    h = (l.W().cast<double>() * h).colwise() + l.b().cast<double>();
+    if (i + 1 < net.depth()) h = h.cwiseMax(0.0);
+    else if (tanh_out) h = h.array().tanh().matrix();
+  }
+  return h;
+}
+
+// L(theta) = -(1/B) sum_j Q(s_j, pi_theta(s_j)), in double.
+double actor_loss_double(const rl::nn::Mlp& actor, const rl::nn::Mlp& critic, const Matrix& s) {
+  const Eigen::MatrixXd sd = s.cast<double>();
+  const Eigen::MatrixXd a = forward_double(actor, sd, true);
+  Eigen::MatrixXd sa(sd.rows() + a.rows(), sd.cols());
+  sa << sd, a;
+  return -forward_double(critic, sa, false).mean();
+}
+
+}  // namespace
+
+TEST_SUITE("ch06") {
+  TEST_CASE("6.1 DDPG target: terminal mask, bootstrapping through truncation") {
+    // Three transitions, gamma 0.9: column 0 terminated (no bootstrap), 1 ordinary, 2 ended by the
+    // time limit (terminated = 0: it bootstraps).
+    Matrix r(1, 3), term(1, 3), next_q(1, 3), y;
+    r << 1, -2, 0.5f;
+    term << 1, 0, 0;
+    next_q << 10, 4, -3;
+    ch06::ddpg_target(r, term, next_q, 0.9, y);
+    REQUIRE(y.cols() == 3);
+    CHECK(y(0, 0) == doctest::Approx(1.0));             // 1 + 0.9 * 0
+    CHECK(y(0, 1) == doctest::Approx(-2 + 0.9 * 4));    // 1.6
+    CHECK(y(0, 2) == doctest::Approx(0.5 - 0.9 * 3));   // -2.2
+    ch06::ddpg_target(r, term, next_q, 0.0, y);
+    CHECK(y(0, 1) == doctest::Approx(-2.0));            // gamma 0: the reward alone
+  }
+
+  TEST_CASE("6.2 actor update: the chain rule through the critic's action gradient") {
+    rl::Rng rng(7);
+    const int obs = 3, act = 2, batch = 5;
+    ch06::Critic critic(obs, act, {6, 4}, 0);
+    for (auto* net : critic.nets()) net->init_pytorch(rng);
+    rl::nn::Mlp actor = ch06::make_actor(obs, act, {6}, "pytorch", rng);
+    const Matrix s = rl::nn::uniform_matrix(obs, batch, rng, -1, 1);
+    const rl::nn::Mlp before(actor);
+    const Eigen::VectorXf critic_params = critic.nets()[0]->parameters();
+    rl::nn::AdamConfig cfg;
+    cfg.learning_rate = 1e-3;
+    rl::nn::Adam adam(actor.parameters().size(), cfg);
+
+    const float loss = ch06::actor_update(actor, adam, critic, s);
+    CHECK(loss == doctest::Approx(actor_loss_double(before, *critic.nets()[0], s)).epsilon(1e-5));
+    // The critic is only read: its parameters are bit for bit the same.
+    CHECK(critic.nets()[0]->parameters() == critic_params);
+    // The actor moved: Adam's first step moves every parameter with a nonzero gradient by about lr.
+    CHECK((actor.parameters() - before.parameters()).cwiseAbs().maxCoeff() == doctest::Approx(1e-3).epsilon(1e-2));
+
+    // The gradient it used, against central differences of the double-precision loss.
+    const Eigen::VectorXf g = actor.gradients();
+    rl::nn::Mlp probe(before);
+    int checked = 0;
+    for (Eigen::Index i = 0; i < probe.parameters().size(); ++i) {
+      const float p = before.parameters()(i);
+      const double h = 1e-3;
+      probe.parameters()(i) = p + static_cast<float>(h);
+      const double up = actor_loss_double(probe, *critic.nets()[0], s);
+      probe.parameters()(i) = p - static_cast<float>(h);
+      const double down = actor_loss_double(probe, *critic.nets()[0], s);
+      probe.parameters()(i) = p;
+      const double numeric = (up - down) / (static_cast<double>(static_cast<float>(p + static_cast<float>(h))) -
+                                            static_cast<double>(static_cast<float>(p - static_cast<float>(h))));
+      CAPTURE(i);
+      CHECK(static_cast<double>(g(i)) == doctest::Approx(numeric).epsilon(2e-3).scale(1e-3));
+      ++checked;
+    }
+    CHECK(checked == actor.parameters().size());
+  }
+
+  TEST_CASE("6.2 actor update: the gradient points uphill on Q") {
+    // Repeated steps on a fixed critic raise mean Q(s, pi(s)), that is lower the loss.
+    rl::Rng rng(3);
+    ch06::Critic critic(4, 2, {16, 16}, 0);
+    for (auto* net : critic.nets()) net->init_pytorch(rng);
+    rl::nn::Mlp actor = ch06::make_actor(4, 2, {16, 16}, "pytorch", rng);
+    const Matrix s = rl::nn::uniform_matrix(4, 32, rng, -1, 1);
+    rl::nn::AdamConfig cfg;
+    cfg.learning_rate = 1e-2;
+    rl::nn::Adam adam(actor.parameters().size(), cfg);
+    const float first = ch06::actor_update(actor, adam, critic, s);
+    float last = first;
+    for (int k = 0; k < 50; ++k) last = ch06::actor_update(actor, adam, critic, s);
+    CHECK(last < first);
+  }
+}
