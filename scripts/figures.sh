@@ -42,6 +42,9 @@ if [ "$plot_only" -eq 0 ]; then
   if want ch03; then
     run ch03_nn ch03_neural_networks
   fi
+  if want ch08; then
+    run ch08 ch08_random_walk
+  fi
   if want ch04; then
     # DQN on CartPole-v1 with the defaults, seeds 1-5, uniform and prioritized replay: two at a time.
     export -f run

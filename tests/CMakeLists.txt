@@ -43,6 +43,7 @@ rl_exercise_tests(ch04 04_dqn SOURCES exercises/ch04_dqn.cpp)
 rl_exercise_tests(ch05 05_mujoco_tasks SOURCES exercises/ch05_mujoco_tasks.cpp)
 rl_exercise_tests(ch06 06_ddpg SOURCES exercises/ch06_ddpg.cpp)
 rl_exercise_tests(ch07 07_td3 SOURCES exercises/ch07_td3.cpp)
+rl_exercise_tests(ch08 08_random_walk SOURCES exercises/ch08_random_walk.cpp)
 
 # The exercise system: exercises/ is what solutions/ generates; every shipped exercise fails;
 # every solution passes (the checker itself runs the tests, as a learner would).

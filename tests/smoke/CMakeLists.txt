@@ -203,3 +203,17 @@ rl_smoke(ch06_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 6\\.[12]
          COMMAND $<TARGET_FILE:ch06_ddpg_mine> --task Hopper ${short} --out ${scratch}/mine06 --quiet)
 rl_smoke(ch07_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 7\\.[123] is not implemented yet" CLEAN ${scratch}/mine07
          COMMAND $<TARGET_FILE:ch07_td3_mine> --task Hopper ${short} --out ${scratch}/mine07 --quiet)
+
+# Chapter 08.
+set(bin $<TARGET_FILE:ch08_random_walk>)
+set(out ${scratch}/ch08_random_walk)
+rl_smoke(ch08_help RC 0 COMMAND ${bin} --help)
+rl_smoke(ch08_run RC 0 CLEAN ${out} FOLDER ${out} FILES stationary.csv summary.json config.toml
+         STDOUT_REGEX "0\\.9 " COMMAND ${bin} --steps 20000 --out ${out} --quiet)
+rl_smoke(ch08_config_reproduces RC 0 CLEAN ${out}_again FOLDER ${out}_again FILES stationary.csv SAME_AS ${out}
+         DEPENDS smoke_ch08_run COMMAND ${bin} --config ${out}/config.toml --out ${out}_again --quiet)
+rl_smoke(ch08_bad_q RC 2 ONE_LINE STDERR_REGEX "--improve-probs.*allowed" ABSENT ${out}_bad
+         COMMAND ${bin} --improve-probs 0.5,1.5 --out ${out}_bad)
+rl_smoke(ch08_bad_bins RC 2 ONE_LINE STDERR_REGEX "--bins" ABSENT ${out}_bad COMMAND ${bin} --bins 1 --out ${out}_bad)
+rl_smoke(ch08_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 8\\.1 is not implemented yet" ABSENT ${scratch}/mine08
+         COMMAND $<TARGET_FILE:ch08_random_walk_mine> --steps 100 --out ${scratch}/mine08 --quiet)

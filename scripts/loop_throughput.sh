@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The training loop's speed against the network benchmark's, on one core, in alternating rounds
+# (the machine is noisy): bench_td3_update times chapter 07's TD3 update alone on a fixed batch;
+# ch07_td3 runs the whole loop (environment steps, replay sampling, the same updates, and an
+# evaluation of both actors every 1,000 steps, five times as often as the default) on Hopper and
+# HalfCheetah. Prints each round and the ratio of the best rates. Writes tools/bench/results/loop.txt.
+#   bash scripts/loop_throughput.sh [ROUNDS] [STEPS]     (defaults 3 and 6000; about 5 minutes)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rounds=${1:-3}
+steps=${2:-6000}
+bin=build/release/bin
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+out=tools/bench/results
+mkdir -p "$out"
+{
+  echo "# bash scripts/loop_throughput.sh $rounds $steps   ($(date -u +%Y-%m-%d), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), git $(git describe --always --dirty))"
+  for task in Hopper HalfCheetah; do
+    best_bench=0
+    best_loop=0
+    for r in $(seq "$rounds"); do
+      bench=$("$bin/bench_td3_update" --task "$task" --no-torch --seconds 3 --json |
+              sed -n 's/.*"steps_per_s":\([0-9.e+]*\).*/\1/p')
+      rm -rf "$tmp/run"
+      # 1,000 random steps, then (steps - 1000) steps with one update each.
+      "$bin/ch07_td3" --task "$task" --total-timesteps "$steps" --random-steps 1000 --learning-starts 1000 \
+          --eval-freq 1000 --out "$tmp/run" --quiet > /dev/null
+      loop=$(sed -n 's/.*"steps_per_second": *\([0-9.e+]*\).*/\1/p' "$tmp/run/summary.json")
+      echo "$task round $r: benchmark $bench updates/s, whole loop $loop steps/s"
+      best_bench=$(awk -v a="$best_bench" -v b="$bench" 'BEGIN { print (b > a ? b : a) }')
+      best_loop=$(awk -v a="$best_loop" -v b="$loop" 'BEGIN { print (b > a ? b : a) }')
+    done
+    awk -v b="$best_bench" -v l="$best_loop" -v t="$task" \
+      'BEGIN { printf "%s: best loop %.1f steps/s / best benchmark %.1f updates/s = %.3f (loop time for 1M steps: %.1f h)\n", t, l, b, l / b, 1e6 / l / 3600 }'
+  done
+} | tee "$out/loop.txt.tmp"
+mv "$out/loop.txt.tmp" "$out/loop.txt"
