@@ -35,6 +35,12 @@ target_link_libraries(test_actor_critic PRIVATE rl_doctest_main solutions_07_td3
 add_test(NAME unit_actor_critic COMMAND test_actor_critic)
 set_tests_properties(unit_actor_critic PROPERTIES LABELS "unit")
 
+# The swap criteria of chapter 09.
+add_executable(test_swap_criteria unit/test_swap_criteria.cpp)
+target_link_libraries(test_swap_criteria PRIVATE rl_doctest_main solutions_09_conservative_td3)
+add_test(NAME unit_swap_criteria COMMAND test_swap_criteria)
+set_tests_properties(unit_swap_criteria PROPERTIES LABELS "unit")
+
 # The exercise tests: one file per chapter, built against solutions/ and against exercises/.
 rl_exercise_tests(ch01 01_value_iteration SOURCES exercises/ch01_value_iteration.cpp)
 rl_exercise_tests(ch02 02_policy_iteration SOURCES exercises/ch02_policy_iteration.cpp)
@@ -44,6 +50,7 @@ rl_exercise_tests(ch05 05_mujoco_tasks SOURCES exercises/ch05_mujoco_tasks.cpp)
 rl_exercise_tests(ch06 06_ddpg SOURCES exercises/ch06_ddpg.cpp)
 rl_exercise_tests(ch07 07_td3 SOURCES exercises/ch07_td3.cpp)
 rl_exercise_tests(ch08 08_random_walk SOURCES exercises/ch08_random_walk.cpp)
+rl_exercise_tests(ch09 09_conservative_td3 SOURCES exercises/ch09_conservative_td3.cpp)
 
 # The exercise system: exercises/ is what solutions/ generates; every shipped exercise fails;
 # every solution passes (the checker itself runs the tests, as a learner would).

@@ -16,3 +16,7 @@ add_subdirectory(bench)
 # The task inspector.
 add_executable(tasks tasks/tasks.cpp)
 target_link_libraries(tasks PRIVATE solutions_05_mujoco_tasks)
+
+# The swap criteria on two files of returns.
+add_executable(swaptest swaptest/swaptest.cpp)
+target_link_libraries(swaptest PRIVATE solutions_09_conservative_td3)

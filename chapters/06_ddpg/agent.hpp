@@ -30,6 +30,13 @@ class Agent {
   virtual std::int64_t iterations() const = 0;  // gradient steps so far
   // Registers networks, optimisers, random streams and counters for checkpoints.
   virtual void checkpoint(rl::CheckpointState& state) = 0;
+  // Chapter 09: whether train() Polyak-averages the target actor (true for DDPG and TD3; the
+  // conservative rule turns it off after the warm-up), and the trust-region weight lambda of
+  // lambda * ||pi(s) - pi_target(s)||^2 in the actor loss (0: none).
+  virtual void set_actor_target_polyak(bool on) = 0;
+  virtual void set_trust_region(double lambda) = 0;
+  // Hard-copies every critic into its target (the "swap the critic too" option of chapter 10).
+  virtual void copy_critics_to_targets() = 0;
 };
 
 }  // namespace ch06

@@ -40,9 +40,14 @@ class Ddpg final : public Agent {
   TrainStats train(const rl::Batch& batch) override;
   std::int64_t iterations() const override { return iterations_; }
   void checkpoint(rl::CheckpointState& state) override;
+  void set_actor_target_polyak(bool on) override { actor_target_polyak_ = on; }
+  void set_trust_region(double lambda) override { trust_region_ = lambda; }
+  void copy_critics_to_targets() override { hard_copy(critic_target_, critic_); }
 
  private:
   DdpgConfig config_;
+  bool actor_target_polyak_ = true;
+  double trust_region_ = 0;
   rl::nn::Mlp actor_, actor_target_;
   Critic critic_, critic_target_;
   rl::nn::Adam actor_adam_;

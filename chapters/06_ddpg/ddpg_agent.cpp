@@ -66,12 +66,13 @@ TrainStats Ddpg::train(const rl::Batch& b) {
   // eq. (6.2): the critic regresses onto y.
   stats.critic_loss = critic_update(critic_, critic_opt_, b.obs, b.actions, y_, &stats.q_mean);
   // eq. (6.3): the actor climbs the critic (errata 11: the paper's text names the target critic).
-  stats.actor_loss = actor_update(actor_, actor_adam_, config_.actor_through_target_critic ? critic_target_ : critic_,
-                                  b.obs);
+  Critic& through = config_.actor_through_target_critic ? critic_target_ : critic_;
+  stats.actor_loss = trust_region_ > 0 ? actor_update_trust_region(actor_, actor_adam_, through, actor_target_, b.obs, trust_region_)
+                                       : actor_update(actor_, actor_adam_, through, b.obs);
   stats.actor_updated = true;
   // eq. (6.4): both targets follow by Polyak averaging.
   const auto tau = static_cast<float>(config_.tau);
-  rl::nn::polyak_update(actor_target_, actor_, tau);
+  if (actor_target_polyak_) rl::nn::polyak_update(actor_target_, actor_, tau);
   polyak_update(critic_target_, critic_, tau);
   return stats;
 }
@@ -83,6 +84,7 @@ void Ddpg::checkpoint(rl::CheckpointState& state) {
   checkpoint_critic(state, critic_, &critic_opt_, "critic.");
   checkpoint_critic(state, critic_target_, nullptr, "critic_target.");
   state.i64("ddpg.iterations", iterations_);
+  state.boolean("ddpg.actor_target_polyak", actor_target_polyak_);
 }
 
 }  // namespace ch06

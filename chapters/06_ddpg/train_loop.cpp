@@ -39,6 +39,8 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation")
       ->check(rl::in_range(1, 10000));
   cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor");
+  cli.flag_setting("--paired-evaluation", cfg.paired_evaluation,
+                   "evaluate both actors from the same start states (default: independent streams)");
   cli.setting("--eval-threads", cfg.eval_threads, "threads stepping the evaluation copies (results do not depend on it)")
       ->check(rl::in_range(1, 256));
   cli.setting("--checkpoint-freq", cfg.checkpoint_freq, "environment steps between checkpoints")->check(rl::at_least(1));
@@ -235,7 +237,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   }
 
   // Deterministic evaluation of one actor: eval_episodes episodes on the evaluator's copies.
-  auto evaluate_actor = [&](rl::nn::Mlp& actor) {
+  auto evaluate_actor_with = [&](rl::nn::Mlp& actor, rl::Rng& rng) {
     return evaluator.run(
         [&](Eigen::Map<const Eigen::MatrixXf> obs, Eigen::Map<Eigen::MatrixXf> act) {
           const rl::nn::MatrixMap a = actor.forward(obs);
@@ -243,20 +245,22 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
             for (Eigen::Index i = 0; i < act.rows(); ++i)
               act(i, j) = static_cast<float>(static_cast<double>(a(i, j)) * max_action[static_cast<std::size_t>(i)]);
         },
-        eval_rng);
+        rng);
   };
+  auto evaluate_actor = [&](rl::nn::Mlp& actor) { return evaluate_actor_with(actor, eval_rng); };
   auto evaluate = [&] {
     auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
       double s = 0;
       for (const auto& e : r) s += e.ret;
       return r.empty() ? 0.0 : s / static_cast<double>(r.size());
     };
+    rl::Rng paired_rng = eval_rng;  // the start states of the online episodes, for --paired-evaluation
     const auto online = evaluate_actor(agent.actor());
     for (std::size_t i = 0; i < online.size(); ++i)
       evaluations.row(step, "online", i, online[i].ret, online[i].length);
     std::vector<rl::EpisodeResult> target;
     if (cfg.eval_target) {
-      target = evaluate_actor(agent.actor_target());
+      target = cfg.paired_evaluation ? evaluate_actor_with(agent.actor_target(), paired_rng) : evaluate_actor(agent.actor_target());
       for (std::size_t i = 0; i < target.size(); ++i)
         evaluations.row(step, "target", i, target[i].ret, target[i].length);
     }
@@ -269,7 +273,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   auto start_episode = [&] {
     task->reset(env_rng);
     std::fill(ou.begin(), ou.end(), 0.0);
-    collecting_with_target = hooks.collect_with_target ? hooks.collect_with_target(episode) : false;
+    if (!hooks.collect_every_step) collecting_with_target = hooks.collect_with_target ? hooks.collect_with_target(episode) : false;
   };
 
   if (!resumed) {
@@ -299,6 +303,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     if (step < cfg.random_steps) {
       for (auto& a : action) a = static_cast<float>(explore_rng.uniform(-1.0, 1.0));
     } else {
+      if (hooks.collect_every_step && hooks.collect_with_target) collecting_with_target = hooks.collect_with_target(step);
       for (int i = 0; i < obs_dim; ++i) obs_column(i, 0) = obs_f[static_cast<std::size_t>(i)];
       rl::nn::Mlp& behaviour = collecting_with_target ? agent.actor_target() : agent.actor();
       const rl::nn::MatrixMap pi = behaviour.forward(obs_column);
@@ -324,7 +329,9 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     // (learn)
     if (cfg.train_schedule == "step" && step > cfg.learning_starts) learn(1);
     if (r.terminated || r.truncated) {
-      const char* actor = step <= cfg.random_steps ? "random" : (collecting_with_target ? "target" : "online");
+      const char* actor = step <= cfg.random_steps ? "random"
+                          : hooks.collect_every_step ? "mixed"
+                          : (collecting_with_target ? "target" : "online");
       episodes.row(step, episode, actor, episode_return, episode_length, int(r.terminated));
       if (cfg.train_schedule == "episode" && step > cfg.learning_starts) learn(episode_length);
       ++episode;

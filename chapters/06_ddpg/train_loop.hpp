@@ -46,6 +46,7 @@ struct LoopConfig {
   int eval_episodes = 10;                  // deterministic episodes per actor per evaluation
   bool eval_target = true;                 // also evaluate the target actor (Appendix C)
   int eval_threads = 1;                    // threads that step the evaluation copies
+  bool paired_evaluation = false;          // evaluate both actors from the same start states
   std::int64_t checkpoint_freq = 50000;    // environment steps between checkpoints
   int log_losses_every = 1000;             // gradient steps between rows of losses.csv
 };
@@ -55,8 +56,10 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg);
 
 // What chapter 09 adds to the loop; chapters 06-07 leave these empty.
 struct LoopHooks {
-  // Which actor collects the next episode (true: the target actor). Called at every reset.
-  std::function<bool(std::int64_t episode)> collect_with_target;
+  // Which actor collects (true: the target actor), asked at every reset with the episode number,
+  // or, with collect_every_step, before every step with the step number.
+  std::function<bool(std::int64_t episode_or_step)> collect_with_target;
+  bool collect_every_step = false;
   // After each evaluation, with both actors' returns (target empty if not evaluated).
   std::function<void(std::int64_t step, const std::vector<rl::EpisodeResult>& online,
                      const std::vector<rl::EpisodeResult>& target)> after_evaluation;

@@ -3,9 +3,8 @@
 // See README.md in this folder.
 #include <fmt/format.h>
 
-#include "06_ddpg/settings.hpp"
 #include "06_ddpg/train_loop.hpp"
-#include "07_td3/td3.hpp"
+#include "07_td3/settings.hpp"
 #include "tasks/mujoco_task.hpp"
 
 namespace {
@@ -18,11 +17,7 @@ void apply_preset(const std::string& name, ch07::Td3Config& td3, ch06::LoopConfi
     loop.batch_size = 256;
     loop.random_steps = loop.learning_starts = 10000;
   } else if (name == "td3-2018") {  // the TD3 paper and the C-TD3 authors' code (algorithms.md 2.2, 3.1)
-    td3.base.hidden = {400, 300};
-    td3.base.actor_learning_rate = td3.base.critic_learning_rate = 1e-3;
-    loop.batch_size = 100;
-    loop.random_steps = 10000;
-    loop.learning_starts = 1000;
+    ch07::apply_td3_2018(td3, loop);
   }
 }
 
@@ -39,12 +34,7 @@ int main(int argc, char** argv) {
     cli.setting("--preset", preset, "named defaults: td3-current (sfujim/TD3 today) or td3-2018 (the TD3 paper, the C-TD3 code)")
         ->check(rl::one_of({"td3-current", "td3-2018"}));
     ch06::add_loop_settings(cli, loop);
-    ch06::add_ddpg_settings(cli, td3.base);
-    cli.setting("--policy-noise", td3.policy_noise, "sigma of the target smoothing noise")->check(rl::in_range(0, 10));
-    cli.setting("--noise-clip", td3.noise_clip, "the smoothing noise is clipped to +-noise_clip")->check(rl::in_range(0, 10));
-    cli.setting("--policy-frequency", td3.policy_frequency, "critic steps per actor step")->check(rl::in_range(1, 1000));
-    cli.setting("--target-noise", td3.target_noise, "smoothing noise: gaussian (TD3) or beta (2 Beta(4,4) - 1) * noise_clip")
-        ->check(rl::one_of({"gaussian", "beta"}));
+    ch07::add_td3_settings(cli, td3);
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
     const auto default_path = rl::default_run_path("td3", loop.task, preset, run.seed);

@@ -45,8 +45,12 @@ class Td3 final : public ch06::Agent {
   ch06::TrainStats train(const rl::Batch& batch) override;
   std::int64_t iterations() const override { return iterations_; }
   void checkpoint(rl::CheckpointState& state) override;
-  // Chapter 09 keeps the target actor still after its warm-up: then train() leaves it alone.
-  void set_actor_target_polyak(bool on) { actor_target_polyak_ = on; }
+  void set_actor_target_polyak(bool on) override { actor_target_polyak_ = on; }
+  void set_trust_region(double lambda) override { trust_region_ = lambda; }
+  void copy_critics_to_targets() override {
+    ch06::hard_copy(critic1_target_, critic1_);
+    ch06::hard_copy(critic2_target_, critic2_);
+  }
 
  private:
   void draw_target_noise(Eigen::Index rows, Eigen::Index cols);
@@ -59,6 +63,7 @@ class Td3 final : public ch06::Agent {
   Matrix noise_, next_a_, y_;
   std::int64_t iterations_ = 0;
   bool actor_target_polyak_ = true;
+  double trust_region_ = 0;
 };
 
 // One draw of Beta(a, b) for whole a, b >= 1: X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b), each

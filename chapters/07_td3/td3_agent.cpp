@@ -74,7 +74,9 @@ ch06::TrainStats Td3::train(const rl::Batch& b) {
   // eq. (7.3): every d-th step, the actor climbs Q1, then the targets follow.
   if (!policy_update_due(iterations_, config_.policy_frequency)) return stats;
   ch06::Critic& through = config_.base.actor_through_target_critic ? critic1_target_ : critic1_;
-  stats.actor_loss = ch06::actor_update(actor_, actor_adam_, through, b.obs);
+  stats.actor_loss = trust_region_ > 0
+                         ? ch06::actor_update_trust_region(actor_, actor_adam_, through, actor_target_, b.obs, trust_region_)
+                         : ch06::actor_update(actor_, actor_adam_, through, b.obs);
   stats.actor_updated = true;
   const auto tau = static_cast<float>(config_.base.tau);
   if (actor_target_polyak_) rl::nn::polyak_update(actor_target_, actor_, tau);

@@ -23,7 +23,8 @@ PowerIteration stationary_power_iteration(double q, int bins, double tol, int ma
   const auto n = static_cast<std::size_t>(bins);
   PowerIteration out;
   std::vector<double> pi(n, 1.0 / bins), next(n);
-  for (out.iterations = 1; out.iterations <= max_iterations; ++out.iterations) {
+  for (int it = 1; it <= max_iterations; ++it) {
+    out.iterations = it;
     std::fill(next.begin(), next.end(), 0.0);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j) next[j] += pi[i] * p[i * n + j];

@@ -1,4 +1,4 @@
-// Chapter 08's exercise: the closed form of the stationary distribution (8.1), against power
+// Chapter 08's exercise: the closed form of the stationary distribution (8.2), against power
 // iteration of the transition matrix and against simulation (errata 4-5).
 #include <doctest/doctest.h>
 

@@ -217,3 +217,58 @@ rl_smoke(ch08_bad_q RC 2 ONE_LINE STDERR_REGEX "--improve-probs.*allowed" ABSENT
 rl_smoke(ch08_bad_bins RC 2 ONE_LINE STDERR_REGEX "--bins" ABSENT ${out}_bad COMMAND ${bin} --bins 1 --out ${out}_bad)
 rl_smoke(ch08_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 8\\.1 is not implemented yet" ABSENT ${scratch}/mine08
          COMMAND $<TARGET_FILE:ch08_random_walk_mine> --steps 100 --out ${scratch}/mine08 --quiet)
+
+# Chapter 09 and swaptest.
+set(bin $<TARGET_FILE:ch09_conservative_td3>)
+set(out ${scratch}/ch09)
+set(short09 --task InvertedPendulum --total-timesteps 3000 --random-steps 500 --learning-starts 300 --swap-start 1000
+            --max-steps-without-swap 1000 --eval-freq 500 --eval-episodes 3 --hidden 32,32 --batch-size 32 --checkpoint-freq 700)
+rl_smoke(ch09_help RC 0 STDOUT_REGEX "--criterion" COMMAND ${bin} --help)
+rl_smoke(ch09_run RC 0 CLEAN ${out} FOLDER ${out} FILES episodes.csv evaluations.csv swaps.csv losses.csv summary.json
+         STDOUT_REGEX "swaps" COMMAND ${bin} ${short09} --out ${out} --quiet)
+rl_smoke(ch09_config_reproduces RC 0 CLEAN ${out}_again FOLDER ${out}_again FILES episodes.csv evaluations.csv swaps.csv
+         SAME_AS ${out} DEPENDS smoke_ch09_run COMMAND ${bin} --config ${out}/config.toml --out ${out}_again --quiet)
+foreach(criterion mean margin bootstrap)
+  rl_smoke(ch09_${criterion} RC 0 CLEAN ${out}_${criterion} FOLDER ${out}_${criterion} FILES swaps.csv
+           COMMAND ${bin} ${short09} --criterion ${criterion} --out ${out}_${criterion} --quiet)
+endforeach()
+rl_smoke(ch09_bernstein RC 0 CLEAN ${out}_bernstein FOLDER ${out}_bernstein FILES swaps.csv
+         COMMAND ${bin} ${short09} --criterion bernstein --range 0,1000 --out ${out}_bernstein --quiet)
+rl_smoke(ch09_paired RC 0 CLEAN ${out}_paired FOLDER ${out}_paired FILES swaps.csv
+         COMMAND ${bin} ${short09} --criterion paired --paired-evaluation --out ${out}_paired --quiet)
+rl_smoke(ch09_ddpg_base RC 0 CLEAN ${out}_ddpg FOLDER ${out}_ddpg FILES swaps.csv
+         COMMAND ${bin} ${short09} --base ddpg --trust-region 0.1 --collect alternate-step --swap-critic --out ${out}_ddpg --quiet)
+rl_smoke(ch09_iclr RC 0 CLEAN ${out}_iclr FOLDER ${out}_iclr FILES swaps.csv
+         COMMAND ${bin} --preset ctd3-iclr ${short09} --out ${out}_iclr --quiet)
+rl_smoke(ch09_bernstein_needs_range RC 2 ONE_LINE STDERR_REGEX "bernstein needs --range" ABSENT ${out}_bad
+         COMMAND ${bin} --criterion bernstein --out ${out}_bad)
+rl_smoke(ch09_paired_needs_pairs RC 2 ONE_LINE STDERR_REGEX "paired-evaluation" ABSENT ${out}_bad
+         COMMAND ${bin} --criterion paired --out ${out}_bad)
+rl_smoke(ch09_bad_confidence RC 2 ONE_LINE STDERR_REGEX "--confidence.*allowed" ABSENT ${out}_bad
+         COMMAND ${bin} --confidence 1.5 --out ${out}_bad)
+rl_smoke(ch09_bad_criterion RC 2 ONE_LINE STDERR_REGEX "--criterion.*allowed: welch" ABSENT ${out}_bad
+         COMMAND ${bin} --criterion median --out ${out}_bad)
+rl_smoke(ch09_one_episode RC 2 ONE_LINE STDERR_REGEX "--eval-episodes 1" ABSENT ${out}_bad
+         COMMAND ${bin} --eval-episodes 1 --out ${out}_bad)
+rl_smoke(ch09_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 9\\.[12] is not implemented yet" CLEAN ${scratch}/mine09
+         COMMAND $<TARGET_FILE:ch09_conservative_td3_mine> ${short09} --out ${scratch}/mine09 --quiet)
+foreach(mode crash kill)
+  add_test(NAME smoke_ch09_resume_after_${mode}
+           COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;InvertedPendulum;--total-timesteps;4000;--random-steps;500;--learning-starts;300;--swap-start;1000;--max-steps-without-swap;1000;--eval-freq;250;--eval-episodes;5;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
+                   -DOUT=${scratch}/ch09_${mode} -DMODE=${mode} "-DEXTRA=swaps.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
+  set_tests_properties(smoke_ch09_resume_after_${mode} PROPERTIES LABELS "smoke")
+endforeach()
+
+set(swaptest $<TARGET_FILE:swaptest>)
+rl_smoke(swaptest_welch RC 0 STDOUT_REGEX "\"criterion\":\"welch\",\"n_online\":10,\"n_target\":10,.*\"dof\":15\\.865.*\"swap\":true"
+         COMMAND ${swaptest} --criterion welch ${data}/returns_online.txt ${data}/returns_target.txt)
+rl_smoke(swaptest_zero_variance RC 0 STDOUT_REGEX "\"dof\":null,\"p_value\":1\\.0.*\"swap\":false"
+         COMMAND ${swaptest} --criterion welch ${data}/returns_flat.txt ${data}/returns_flat.txt)
+rl_smoke(swaptest_bernstein RC 0 STDOUT_REGEX "\"swap\":false" COMMAND ${swaptest} --criterion bernstein --range 0 5000
+         ${data}/returns_online.txt ${data}/returns_target.txt)
+rl_smoke(swaptest_empty RC 2 ONE_LINE STDERR_REGEX "no returns" COMMAND ${swaptest} ${data}/returns_empty.txt ${data}/returns_flat.txt)
+rl_smoke(swaptest_not_a_number RC 2 ONE_LINE STDERR_REGEX "returns_bad.txt:2: 'abc' is not a finite number"
+         COMMAND ${swaptest} ${data}/returns_one.txt ${data}/returns_flat.txt)
+rl_smoke(swaptest_nan RC 2 ONE_LINE STDERR_REGEX "returns_nan.txt:2" COMMAND ${swaptest} ${data}/returns_flat.txt ${data}/returns_nan.txt)
+rl_smoke(swaptest_missing RC 2 ONE_LINE STDERR_REGEX "cannot open" COMMAND ${swaptest} /nonexistent ${data}/returns_flat.txt)
+rl_smoke(swaptest_too_few RC 2 ONE_LINE STDERR_REGEX "needs at least 2" COMMAND ${swaptest} ${data}/returns_one.txt ${data}/returns_flat.txt)

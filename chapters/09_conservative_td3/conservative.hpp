@@ -1,0 +1,63 @@
+// Conservative policy gradients (the paper's Algorithm 5 and Section 5, errata 14): on top of any
+// base agent (TD3 or DDPG), the target actor changes only by a hard swap theta- <- theta, made
+// when a statistical test on fresh evaluation episodes says the online actor is better with
+// confidence 1 - delta; the test runs at every evaluation (every eval_freq steps) from swap_start
+// on. Before swap_start the target actor follows Polyak averaging, as in the base algorithm.
+// Heuristics of Appendix D: a trust-region term in the actor loss, and a parameter-noise escape
+// (online <- target + N(0, sigma^2) per parameter) after max_steps_without_swap steps with no swap.
+//
+//   ConservativeRule rule(cfg, agent, seed);
+//   ch06::train(loop, agent, folder, run, "ctd3", rule.hooks());   // writes swaps.csv too
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "06_ddpg/agent.hpp"
+#include "06_ddpg/train_loop.hpp"
+#include "io/csv.hpp"
+#include "stats/swap_test.hpp"
+
+namespace ch09 {
+
+struct ConservativeConfig {
+  rl::stats::CriterionConfig criterion;        // --criterion, --confidence (1 - delta), --margin, --range
+  std::int64_t swap_start = 10000;             // environment steps before the first swap test
+  std::int64_t max_steps_without_swap = 20000; // then online <- target + noise; 0: never
+  double param_noise = 0.01;                   // sigma of that noise (errata 6: the code's 0.01, not the text's 1)
+  double trust_region = 0.0;                   // lambda of lambda * ||pi(s) - pi_target(s)||^2 (the code's 0)
+  std::string collect = "alternate";           // alternate (per episode), alternate-step, online, target
+  bool swap_critic = false;                    // also hard-copy the critics into their targets on a swap
+};
+
+// What one test did to the actors.
+enum class Outcome { kKeep, kSwap, kEscape };
+
+// Exercise 9.2 (solutions/09_conservative_td3/conservative_step.cpp), eqs. (9.5)-(9.6): after a
+// test at environment step `step`, swap (target <- online, bit for bit) if `swap`; otherwise, if
+// max_steps_without_swap > 0 and at least that many steps have passed since `last_change`, reset
+// the online actor to the target and add N(0, param_noise^2) to every parameter. Either change
+// sets last_change = step.
+Outcome conservative_step(bool swap, std::int64_t step, std::int64_t& last_change, std::int64_t max_steps_without_swap,
+                          double param_noise, rl::nn::Mlp& actor, rl::nn::Mlp& actor_target, rl::Rng& noise_rng);
+
+class ConservativeRule {
+ public:
+  ConservativeRule(const ConservativeConfig& config, ch06::Agent& agent, std::uint64_t seed);
+  ch06::LoopHooks hooks();
+  std::int64_t swaps() const { return swaps_; }
+  std::int64_t escapes() const { return escapes_; }
+
+ private:
+  void after_evaluation(std::int64_t step, const std::vector<rl::EpisodeResult>& online,
+                        const std::vector<rl::EpisodeResult>& target);
+  ConservativeConfig config_;
+  ch06::Agent& agent_;
+  rl::Rng noise_rng_, bootstrap_rng_;
+  rl::CsvTable swaps_table_;
+  std::int64_t last_change_ = 0, swaps_ = 0, escapes_ = 0, tests_ = 0;
+  bool testing_ = false;  // swap_start reached: the target actor has stopped Polyak averaging
+};
+
+}  // namespace ch09

@@ -1,0 +1,100 @@
+// ch09_conservative_td3: Conservative TD3 (the paper's Algorithm 5, on TD3 or DDPG): the target
+// actor changes only by a hard swap when a statistical test on fresh evaluation episodes says the
+// online actor is better. Writes episodes.csv, evaluations.csv (both actors), swaps.csv (one row
+// per test), losses.csv and summary.json. See README.md in this folder.
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "07_td3/settings.hpp"
+#include "core/error.hpp"
+#include "09_conservative_td3/conservative.hpp"
+#include "tasks/mujoco_task.hpp"
+
+namespace {
+
+// --preset: the paper's settings (Section 5.2, Appendix D), or the authors' ICLR code.
+void apply_preset(const std::string& name, ch07::Td3Config& td3, ch06::LoopConfig& loop, ch09::ConservativeConfig& c) {
+  ch07::apply_td3_2018(td3, loop);  // "the same hyper-parameter scheme as ... TD3" (Appendix D)
+  loop.eval_freq = 1000;            // Section 5.2: every 1,000 steps, 10 episodes, 90%
+  loop.eval_episodes = 10;
+  c.criterion.confidence = 0.9;
+  c.swap_start = 10000;             // Appendix D: after the 10,000 random steps
+  if (name == "ctd3-iclr") {        // tesslerc/ConservativePolicyGradient 09172cb (algorithms.md 3.1)
+    loop.eval_freq = 5000;
+    c.criterion.confidence = 0.95;
+    c.swap_start = 100000;
+    loop.train_schedule = "episode";
+    loop.learning_starts = 0;
+    td3.target_noise = "beta";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string program = rl::program_name(argv[0]);
+  return rl::run_main(program, [&] {
+    ch07::Td3Config td3;
+    ch06::LoopConfig loop;
+    ch09::ConservativeConfig cons;
+    std::string base = "td3";
+    std::string preset = rl::flag_value(argc, argv, "--preset", "ctd3");
+    apply_preset(preset, td3, loop, cons);
+    rl::Cli cli(program, "Conservative TD3: hard target swaps on a statistical test (Algorithm 5)");
+    cli.setting("--preset", preset, "named defaults: ctd3 (the paper's) or ctd3-iclr (the authors' ICLR code)")
+        ->check(rl::one_of({"ctd3", "ctd3-iclr"}));
+    cli.setting("--base", base, "the base algorithm the rule wraps (errata 14)")->check(rl::one_of({"td3", "ddpg"}));
+    ch06::add_loop_settings(cli, loop);
+    ch07::add_td3_settings(cli, td3);
+    cli.setting("--criterion", cons.criterion.name, "swap criterion")->check(rl::one_of(rl::stats::criterion_names()));
+    cli.setting("--confidence", cons.criterion.confidence, "1 - delta: the confidence a swap needs")
+        ->check(rl::in_range(0, 1, rl::kOpen));
+    cli.setting("--margin", cons.criterion.margin, "margin criterion: eps (absolute; relative with --relative-margin)")
+        ->check(rl::in_range(-1e9, 1e9));
+    cli.flag_setting("--relative-margin", cons.criterion.relative_margin, "margin: eps = margin * |target mean|");
+    std::vector<double> range = {0.0, 0.0};
+    cli.setting("--range", range, "bernstein: the returns' range LO,HI");
+    cli.setting("--bootstrap-resamples", cons.criterion.bootstrap_resamples, "bootstrap: resamples")
+        ->check(rl::in_range(1, 10000000));
+    cli.setting("--swap-start", cons.swap_start, "environment steps before the first swap test")->check(rl::at_least(0));
+    cli.setting("--max-steps-without-swap", cons.max_steps_without_swap,
+                "steps without a swap before the parameter-noise escape (0: never)")->check(rl::at_least(0));
+    cli.setting("--param-noise", cons.param_noise, "sigma of the escape's parameter noise")->check(rl::in_range(0, 10));
+    cli.setting("--trust-region", cons.trust_region, "lambda of the trust-region term in the actor loss")
+        ->check(rl::in_range(0, 1e6));
+    cli.setting("--collect", cons.collect, "which actor collects data")
+        ->check(rl::one_of({"alternate", "alternate-step", "online", "target"}));
+    cli.flag_setting("--swap-critic", cons.swap_critic, "also hard-copy the critics into their targets on a swap");
+    rl::RunOptions& run = cli.run_options();
+    cli.parse(argc, argv);
+    if (range.size() != 2) throw rl::UsageError("--range: needs two numbers LO,HI");
+    cons.criterion.range_low = range[0];
+    cons.criterion.range_high = range[1];
+    if (cons.criterion.name == "bernstein" && !(range[1] > range[0]))
+      throw rl::UsageError("--criterion bernstein needs --range LO,HI with LO < HI (the returns' known range)");
+    if (cons.criterion.name == "paired" && !loop.paired_evaluation)
+      throw rl::UsageError("--criterion paired needs --paired-evaluation (both actors on the same start states)");
+    if (!loop.eval_target) throw rl::UsageError("--no-eval-target: the swap test needs the target actor's returns");
+    if (loop.eval_episodes < 2 && cons.criterion.name != "mean" && cons.criterion.name != "bootstrap")
+      throw rl::UsageError(fmt::format("--eval-episodes {}: the {} criterion needs at least 2; allowed: >= 2",
+                                       loop.eval_episodes, cons.criterion.name));
+    const std::string algo = base == "td3" ? "ctd3" : "cddpg";
+    const auto default_path = rl::default_run_path(algo, loop.task, preset, run.seed);
+    if (rl::RunFolder::finished_already(run, default_path)) return 0;
+    ch06::check_loop_config(loop);
+    auto probe = rl::make_task(loop.task);
+    rl::Rng init_rng = rl::Rng::stream(run.seed, "init");
+    std::unique_ptr<ch06::Agent> agent;
+    if (base == "td3")
+      agent = std::make_unique<ch07::Td3>(probe->obs_dim(), probe->act_dim(), td3, init_rng,
+                                          rl::Rng::stream(run.seed, "target_noise"));
+    else
+      agent = std::make_unique<ch06::Ddpg>(probe->obs_dim(), probe->act_dim(), td3.base, init_rng);
+    ch09::ConservativeRule rule(cons, *agent, run.seed);
+    const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path);
+    ch06::train(loop, *agent, folder, run, algo, rule.hooks());
+    fmt::print("wrote {} ({} swaps, {} escapes)\n", folder.path().string(), rule.swaps(), rule.escapes());
+    return 0;
+  });
+}

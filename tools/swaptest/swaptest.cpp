@@ -1,0 +1,99 @@
+// swaptest: run a swap criterion of Conservative TD3 on two files of returns (one number per line;
+// online first, target second) and print one JSON object with the decision.
+//   swaptest --criterion welch [--confidence 0.9] [--margin E] [--relative-margin] [--range LO HI] ONLINE TARGET
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "io/cli.hpp"
+#include "stats/swap_test.hpp"
+
+namespace {
+
+std::vector<double> read_returns(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw rl::UsageError(fmt::format("cannot open '{}'", path));
+  std::vector<double> v;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    const auto last = line.find_last_not_of(" \t\r");
+    const std::string cell = line.substr(first, last - first + 1);
+    char* end = nullptr;
+    const double x = std::strtod(cell.c_str(), &end);
+    if (end == cell.c_str() || *end != '\0' || !std::isfinite(x))
+      throw rl::UsageError(fmt::format("{}:{}: '{}' is not a finite number", path, number, cell));
+    v.push_back(x);
+  }
+  if (v.empty()) throw rl::UsageError(fmt::format("{}: no returns in the file", path));
+  return v;
+}
+
+nlohmann::json number_or_null(std::optional<double> x) {
+  if (!x || !std::isfinite(*x)) return nullptr;
+  return *x;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string program = rl::program_name(argv[0]);
+  return rl::run_main(program, [&]() -> int {
+    CLI::App app("Run a Conservative TD3 swap criterion on two files of returns (online, target)", program);
+    rl::stats::CriterionConfig c;
+    std::string online_file, target_file;
+    std::vector<double> range;
+    std::uint64_t seed = 1;
+    app.add_option("--criterion", c.name, "welch, mean, margin, bernstein, bootstrap or paired")
+        ->check(CLI::IsMember(rl::stats::criterion_names()));
+    app.add_option("--confidence", c.confidence, "1 - delta")->check(CLI::Range(0.0, 1.0));
+    app.add_option("--margin", c.margin, "margin: eps (absolute, or a fraction of |target mean| with --relative-margin)");
+    app.add_flag("--relative-margin", c.relative_margin, "margin relative to the target mean");
+    app.add_option("--range", range, "bernstein: LO HI, the returns' known range")->expected(2);
+    app.add_option("--resamples", c.bootstrap_resamples, "bootstrap: resamples")->check(CLI::Range(1, 10000000));
+    app.add_option("--seed", seed, "bootstrap: seed");
+    app.add_option("ONLINE", online_file, "file of the online actor's returns")->required();
+    app.add_option("TARGET", target_file, "file of the target actor's returns")->required();
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      std::cout << app.help();
+      return 0;
+    } catch (const CLI::ParseError& e) {
+      throw rl::UsageError(e.what());
+    }
+    if (range.size() == 2) {
+      c.range_low = range[0];
+      c.range_high = range[1];
+    }
+    const auto online = read_returns(online_file), target = read_returns(target_file);
+    rl::Rng rng = rl::Rng::stream(seed, "swaptest/bootstrap");
+    rl::stats::Decision d;
+    try {
+      d = rl::stats::decide(online, target, c, rng);
+    } catch (const std::invalid_argument& e) {
+      throw rl::UsageError(e.what());
+    }
+    nlohmann::ordered_json j;
+    j["criterion"] = d.criterion;
+    j["n_online"] = d.online.n;
+    j["n_target"] = d.target.n;
+    j["mean_online"] = d.online.mean;
+    j["mean_target"] = d.target.mean;
+    j["std_online"] = d.online.std;
+    j["std_target"] = d.target.std;
+    j["statistic"] = number_or_null(d.statistic);
+    j["dof"] = number_or_null(d.dof);
+    j["p_value"] = number_or_null(d.p_value);
+    j["confidence"] = c.confidence;
+    j["swap"] = d.swap;
+    std::cout << j.dump() << '\n';
+    return 0;
+  });
+}
