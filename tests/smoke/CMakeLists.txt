@@ -268,7 +268,7 @@ rl_smoke(swaptest_bernstein RC 0 STDOUT_REGEX "\"swap\":false" COMMAND ${swaptes
          ${data}/returns_online.txt ${data}/returns_target.txt)
 rl_smoke(swaptest_empty RC 2 ONE_LINE STDERR_REGEX "no returns" COMMAND ${swaptest} ${data}/returns_empty.txt ${data}/returns_flat.txt)
 rl_smoke(swaptest_not_a_number RC 2 ONE_LINE STDERR_REGEX "returns_bad.txt:2: 'abc' is not a finite number"
-         COMMAND ${swaptest} ${data}/returns_one.txt ${data}/returns_flat.txt)
+         COMMAND ${swaptest} ${data}/returns_bad.txt ${data}/returns_flat.txt)
 rl_smoke(swaptest_nan RC 2 ONE_LINE STDERR_REGEX "returns_nan.txt:2" COMMAND ${swaptest} ${data}/returns_flat.txt ${data}/returns_nan.txt)
 rl_smoke(swaptest_missing RC 2 ONE_LINE STDERR_REGEX "cannot open" COMMAND ${swaptest} /nonexistent ${data}/returns_flat.txt)
 rl_smoke(swaptest_too_few RC 2 ONE_LINE STDERR_REGEX "needs at least 2" COMMAND ${swaptest} ${data}/returns_one.txt ${data}/returns_flat.txt)
