@@ -1,19 +1,23 @@
 #!/usr/bin/env bash
 # The README's main command: installs what is missing, builds the optimised preset, and runs the
-# main job. Until chapter 09 (Conservative TD3) exists, the main job is the most advanced chapter
-# that does: chapters 01-04 (Value and Policy Iteration on FrozenLake 8x8, the network layer's fits,
-# DQN on CartPole-v1 with 5 seeds), with their figures.
-# Output: runs/main/ (the main job's own folder, replaced on every run of this script):
+# main job: a short Conservative TD3 against TD3 comparison on InvertedPendulum (2 seeds x 30,000
+# steps per algorithm, two runs at a time), its figure (the paper's Figure 3 panel) and stability
+# table, plus the quick figures of chapters 01-03 and 08. The full-length version of the
+# comparison is scripts/ch09_results.sh; DQN's ten runs are scripts/ch04_results.sh.
+# Output: runs/main/ (replaced on every run of this script):
 #   runs/main/data/<run>/  the run folders (config.toml reproduces each run)
-#   runs/main/png/         the figures
+#   runs/main/png/         the figures; runs/main/data/ch09/table1.md the stability table
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup
 cmake --preset release
 cmake --build --preset release
 rm -rf runs/main
-bash scripts/figures.sh runs/main
+mkdir -p runs/main/png
+for chapter in ch01 ch02 ch03 ch08; do bash scripts/figures.sh --only "$chapter" runs/main > /dev/null; done
+SEEDS="1 2" STEPS=30000 RUNS=runs/main/runs DATA=runs/main/data bash scripts/ch09_results.sh
+gnuplot -e "data='runs/main/data'; out='runs/main/png'; name='main_ctd3_vs_td3'" figures/ch09_figure3.gp
 echo
-cat runs/main/data/ch02_pi.log runs/main/data/ch04/*/seed*.log
+cat runs/main/data/ch02_pi.log runs/main/data/ch08.log
 echo
-echo "scripts/main.sh: done; figures in runs/main/png/, run folders in runs/main/data/"
+echo "scripts/main.sh: done; figures in runs/main/png/ (main_ctd3_vs_td3.png: C-TD3 vs TD3), run folders in runs/main/data/"
