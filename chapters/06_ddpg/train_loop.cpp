@@ -39,6 +39,10 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation")
       ->check(rl::in_range(1, 10000));
   cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor");
+  cli.flag_setting("--eval-in-budget", cfg.eval_in_budget,
+                   "count evaluation steps towards --total-timesteps (errata 9); the default does not");
+  cli.flag_setting("--store-eval", cfg.store_eval,
+                   "store evaluation transitions in the replay buffer (errata 9); the default does not");
   cli.flag_setting("--paired-evaluation", cfg.paired_evaluation,
                    "evaluate both actors from the same start states (default: independent streams)");
   cli.setting("--eval-threads", cfg.eval_threads, "threads stepping the evaluation copies (results do not depend on it)")
@@ -112,7 +116,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   rl::CsvTable losses({"step", "critic_loss", "actor_loss", "q_mean", "gradient_step"});
 
   // The loop's own state, all of it in the checkpoint.
-  std::int64_t step = 0, episode = 0, episode_length = 0, checkpoints_written = 0, resumes = 0;
+  std::int64_t step = 0, episode = 0, episode_length = 0, checkpoints_written = 0, resumes = 0, eval_steps = 0;
   double episode_return = 0, seconds_before = 0, last_online_mean = 0, last_target_mean = 0, best_online_mean = -1e300;
   bool collecting_with_target = false;
   ch06::TrainStats last_stats;
@@ -131,6 +135,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   state.i64("loop.episode_length", episode_length);
   state.i64("loop.checkpoints", checkpoints_written);
   state.i64("loop.resumes", resumes);
+  state.i64("loop.eval_steps", eval_steps);
   state.f64("loop.episode_return", episode_return);
   state.f64("loop.seconds", seconds_before);
   state.f64("loop.last_online_mean", last_online_mean);
@@ -237,6 +242,20 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   }
 
   // Deterministic evaluation of one actor: eval_episodes episodes on the evaluator's copies.
+  std::vector<float> sink_obs(static_cast<std::size_t>(obs_dim)), sink_next(static_cast<std::size_t>(obs_dim)),
+      sink_action(static_cast<std::size_t>(act_dim));
+  const rl::TransitionSink sink = [&](const std::vector<double>& o, std::span<const float> a, double r,
+                                      const std::vector<double>& o2, bool terminated, bool truncated) {
+    ++eval_steps;
+    if (!cfg.store_eval) return;
+    for (int i = 0; i < obs_dim; ++i) {
+      sink_obs[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
+      sink_next[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+    }
+    for (std::size_t i = 0; i < a.size(); ++i)  // the buffer holds actions in [-1, 1]
+      sink_action[i] = static_cast<float>(static_cast<double>(a[i]) / max_action[i]);
+    buffer.add(sink_obs, sink_action, static_cast<float>(r), sink_next, terminated || (truncated && cfg.timeout_terminal), truncated);
+  };
   auto evaluate_actor_with = [&](rl::nn::Mlp& actor, rl::Rng& rng) {
     return evaluator.run(
         [&](Eigen::Map<const Eigen::MatrixXf> obs, Eigen::Map<Eigen::MatrixXf> act) {
@@ -245,7 +264,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
             for (Eigen::Index i = 0; i < act.rows(); ++i)
               act(i, j) = static_cast<float>(static_cast<double>(a(i, j)) * max_action[static_cast<std::size_t>(i)]);
         },
-        rng);
+        rng, (cfg.store_eval || cfg.eval_in_budget) ? &sink : nullptr);
   };
   auto evaluate_actor = [&](rl::nn::Mlp& actor) { return evaluate_actor_with(actor, eval_rng); };
   auto evaluate = [&] {
@@ -296,7 +315,9 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   };
 
   rl::Progress progress(algo + " " + cfg.task, static_cast<std::uint64_t>(cfg.total_timesteps), !run.quiet);
-  while (step < cfg.total_timesteps) {
+  // The budget: environment steps of training, plus evaluation steps with --eval-in-budget.
+  auto budget_used = [&] { return step + (cfg.eval_in_budget ? eval_steps : 0); };
+  while (budget_used() < cfg.total_timesteps) {
     // (act)
     const std::vector<double>& o = task->observation();
     for (int i = 0; i < obs_dim; ++i) obs_f[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
@@ -343,7 +364,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     if (step % cfg.eval_freq == 0) evaluate();
     progress.update(static_cast<std::uint64_t>(step), last_online_mean);
     // (checkpoint)
-    if (step % cfg.checkpoint_freq == 0 && step < cfg.total_timesteps) write_checkpoint();
+    if (step % cfg.checkpoint_freq == 0 && budget_used() < cfg.total_timesteps) write_checkpoint();
   }
   if (step % cfg.eval_freq != 0) evaluate();  // the final actors, if the last step was not an evaluation
   progress.finish();
@@ -354,6 +375,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   summary["task"] = cfg.task;
   summary["environment_steps"] = step;
   summary["gradient_steps"] = agent.iterations();
+  summary["evaluation_steps"] = eval_steps;
   summary["episodes"] = episode;
   summary["final_eval_online"] = last_online_mean;
   summary["final_eval_target"] = last_target_mean;

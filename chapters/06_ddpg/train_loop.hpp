@@ -47,6 +47,8 @@ struct LoopConfig {
   bool eval_target = true;                 // also evaluate the target actor (Appendix C)
   int eval_threads = 1;                    // threads that step the evaluation copies
   bool paired_evaluation = false;          // evaluate both actors from the same start states
+  bool eval_in_budget = false;             // evaluation steps count towards total_timesteps (errata 9; default: not)
+  bool store_eval = false;                 // evaluation transitions enter the replay buffer (errata 9; default: not)
   std::int64_t checkpoint_freq = 50000;    // environment steps between checkpoints
   int log_losses_every = 1000;             // gradient steps between rows of losses.csv
 };

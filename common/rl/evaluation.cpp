@@ -13,7 +13,7 @@ BatchEvaluator::BatchEvaluator(const MujocoTask& prototype, int episodes, int th
   actions_.resize(prototype.act_dim(), episodes);
 }
 
-std::vector<EpisodeResult> BatchEvaluator::run(const BatchPolicy& policy, Rng& rng) {
+std::vector<EpisodeResult> BatchEvaluator::run(const BatchPolicy& policy, Rng& rng, const TransitionSink* sink) {
   const int n = episodes();
   std::vector<Rng> streams;
   for (int i = 0; i < n; ++i) streams.emplace_back(rng.next_u64());
@@ -23,6 +23,8 @@ std::vector<EpisodeResult> BatchEvaluator::run(const BatchPolicy& policy, Rng& r
   pool_.parallel_for(n, [&](int i) { copies_[static_cast<std::size_t>(i)]->reset(streams[static_cast<std::size_t>(i)]); });
 
   const Eigen::Index obs_dim = obs_.rows(), act_dim = actions_.rows();
+  std::vector<std::vector<double>> before(sink ? static_cast<std::size_t>(n) : 0);
+  std::vector<StepResult> steps(static_cast<std::size_t>(n));
   while (!live.empty()) {
     const auto l = static_cast<Eigen::Index>(live.size());
     for (Eigen::Index j = 0; j < l; ++j) {  // column j holds copy live[j]
@@ -30,16 +32,27 @@ std::vector<EpisodeResult> BatchEvaluator::run(const BatchPolicy& policy, Rng& r
       for (Eigen::Index r = 0; r < obs_dim; ++r) obs_(r, j) = static_cast<float>(o[static_cast<std::size_t>(r)]);
     }
     policy(Eigen::Map<const Eigen::MatrixXf>(obs_.data(), obs_dim, l), Eigen::Map<Eigen::MatrixXf>(actions_.data(), act_dim, l));
+    if (sink)
+      for (Eigen::Index j = 0; j < l; ++j)
+        before[static_cast<std::size_t>(j)] = copies_[static_cast<std::size_t>(live[static_cast<std::size_t>(j)])]->observation();
     pool_.parallel_for(static_cast<int>(l), [&](int j) {
       const int i = live[static_cast<std::size_t>(j)];
       MujocoTask& task = *copies_[static_cast<std::size_t>(i)];
       const StepResult s = task.step(std::span<const float>(actions_.col(j).data(), static_cast<std::size_t>(act_dim)));
+      steps[static_cast<std::size_t>(j)] = s;
       EpisodeResult& e = results[static_cast<std::size_t>(i)];
       e.ret += s.reward;
       ++e.length;
       e.terminated = s.terminated;
       e.unstable = e.unstable || s.unstable;
     });
+    if (sink)
+      for (Eigen::Index j = 0; j < l; ++j) {
+        const auto& s = steps[static_cast<std::size_t>(j)];
+        (*sink)(before[static_cast<std::size_t>(j)], std::span<const float>(actions_.col(j).data(), static_cast<std::size_t>(act_dim)),
+                s.reward, copies_[static_cast<std::size_t>(live[static_cast<std::size_t>(j)])]->observation(), s.terminated,
+                s.truncated);
+      }
     std::erase_if(live, [&](int i) { return copies_[static_cast<std::size_t>(i)]->done(); });
   }
   return results;

@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,12 +34,17 @@ struct EpisodeResult {
 // writes one action per column. live shrinks as episodes end.
 using BatchPolicy = std::function<void(Eigen::Map<const Eigen::MatrixXf> obs, Eigen::Map<Eigen::MatrixXf> actions)>;
 
+// Receives every transition of an evaluation (for storing evaluation episodes in a replay buffer),
+// called on the calling thread, copy by copy in a fixed order: deterministic.
+using TransitionSink = std::function<void(const std::vector<double>& obs, std::span<const float> action, double reward,
+                                          const std::vector<double>& next_obs, bool terminated, bool truncated)>;
+
 class BatchEvaluator {
  public:
   BatchEvaluator(const MujocoTask& prototype, int episodes, int threads = 1);
   int episodes() const { return static_cast<int>(copies_.size()); }
   // Runs every episode to its end. `rng` gives one seed per episode (and nothing else).
-  std::vector<EpisodeResult> run(const BatchPolicy& policy, Rng& rng);
+  std::vector<EpisodeResult> run(const BatchPolicy& policy, Rng& rng, const TransitionSink* sink = nullptr);
 
  private:
   std::vector<std::unique_ptr<MujocoTask>> copies_;

@@ -102,7 +102,7 @@ TEST_SUITE("ch09") {
     CHECK(last == 21000);
     const Eigen::VectorXf u = actor.parameters() - target.parameters();
     CHECK(u.cwiseAbs().maxCoeff() > 0);
-    const double sd = std::sqrt(u.squaredNorm() / static_cast<double>(u.size()));
+    const double sd = std::sqrt(static_cast<double>(u.squaredNorm()) / static_cast<double>(u.size()));
     CHECK(sd == doctest::Approx(0.01).epsilon(0.2));
     // max_steps_without_swap = 0: never.
     std::int64_t never = 0;

@@ -238,6 +238,8 @@ rl_smoke(ch09_paired RC 0 CLEAN ${out}_paired FOLDER ${out}_paired FILES swaps.c
          COMMAND ${bin} ${short09} --criterion paired --paired-evaluation --out ${out}_paired --quiet)
 rl_smoke(ch09_ddpg_base RC 0 CLEAN ${out}_ddpg FOLDER ${out}_ddpg FILES swaps.csv
          COMMAND ${bin} ${short09} --base ddpg --trust-region 0.1 --collect alternate-step --swap-critic --out ${out}_ddpg --quiet)
+rl_smoke(ch09_eval_in_budget_store_eval RC 0 CLEAN ${out}_budget FOLDER ${out}_budget FILES summary.json
+         STDOUT_REGEX "swaps" COMMAND ${bin} ${short09} --eval-in-budget --store-eval --out ${out}_budget --quiet)
 rl_smoke(ch09_iclr RC 0 CLEAN ${out}_iclr FOLDER ${out}_iclr FILES swaps.csv
          COMMAND ${bin} --preset ctd3-iclr ${short09} --out ${out}_iclr --quiet)
 rl_smoke(ch09_bernstein_needs_range RC 2 ONE_LINE STDERR_REGEX "bernstein needs --range" ABSENT ${out}_bad

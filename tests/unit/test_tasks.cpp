@@ -445,4 +445,26 @@ TEST_SUITE("tasks") {
     }
     CHECK(lengths_differ);  // the copies really ran different episodes, ending at different steps
   }
+
+  TEST_CASE("batched evaluation: a transition sink sees every step, in a fixed order") {
+    auto task = rl::make_task("InvertedPendulum");
+    rl::BatchEvaluator eval(*task, 4, 2);
+    auto zero = [](Eigen::Map<const Eigen::MatrixXf>, Eigen::Map<Eigen::MatrixXf> act) { act.setZero(); };
+    int seen = 0, ends = 0;
+    const rl::TransitionSink sink = [&](const std::vector<double>& o, std::span<const float> a, double r,
+                                        const std::vector<double>& o2, bool terminated, bool truncated) {
+      CHECK(o.size() == 4);
+      CHECK(o2.size() == 4);
+      CHECK(a.size() == 1);
+      CHECK(r == 1.0);
+      ++seen;
+      ends += terminated || truncated;
+    };
+    rl::Rng rng(3);
+    const auto results = eval.run(zero, rng, &sink);
+    int total = 0;
+    for (const auto& e : results) total += e.length;
+    CHECK(seen == total);
+    CHECK(ends == 4);
+  }
 }
