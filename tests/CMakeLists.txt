@@ -60,4 +60,9 @@ add_test(NAME exercises_solutions_pass COMMAND check --shipped --solutions --no-
 set_tests_properties(exercises_up_to_date exercises_fail_as_shipped exercises_solutions_pass
   PROPERTIES LABELS "exercise")
 
+# Every labelled listing in a chapter text is the code it names.
+file(GLOB chapter_texts ${CMAKE_SOURCE_DIR}/chapters/*/README.md)
+add_test(NAME chapter_listings_match_code COMMAND check_listings ${CMAKE_SOURCE_DIR} ${chapter_texts})
+set_tests_properties(chapter_listings_match_code PROPERTIES LABELS "unit")
+
 add_subdirectory(smoke)

@@ -20,3 +20,7 @@ target_link_libraries(tasks PRIVATE solutions_05_mujoco_tasks)
 # The swap criteria on two files of returns.
 add_executable(swaptest swaptest/swaptest.cpp)
 target_link_libraries(swaptest PRIVATE solutions_09_conservative_td3)
+
+# The chapter texts' code listings against the code.
+add_executable(check_listings listings/check_listings.cpp)
+target_link_libraries(check_listings PRIVATE rl_warnings)
