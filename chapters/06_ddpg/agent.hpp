@@ -35,7 +35,8 @@ class Agent {
   // lambda * ||pi(s) - pi_target(s)||^2 in the actor loss (0: none).
   virtual void set_actor_target_polyak(bool on) = 0;
   virtual void set_trust_region(double lambda) = 0;
-  // Hard-copies every critic into its target (the "swap the critic too" option of chapter 10).
+  // Hard-copies every critic into its target (chapter 09's --swap-critic: Appendix D's "critic
+  // updated periodically too", at every swap; the Polyak averaging of the critics goes on).
   virtual void copy_critics_to_targets() = 0;
 };
 

@@ -51,10 +51,10 @@ int main(int argc, char** argv) {
     cli.setting("--confidence", cons.criterion.confidence, "1 - delta: the confidence a swap needs")
         ->check(rl::in_range(0, 1, rl::kOpen));
     cli.setting("--margin", cons.criterion.margin, "margin criterion: eps (absolute; relative with --relative-margin)")
-        ->check(rl::in_range(-1e9, 1e9));
+        ->check(rl::in_range(0, 1e12));
     cli.flag_setting("--relative-margin", cons.criterion.relative_margin, "margin: eps = margin * |target mean|");
     std::vector<double> range = {0.0, 0.0};
-    cli.setting("--range", range, "bernstein: the returns' range LO,HI");
+    cli.setting("--range", range, "bernstein: the returns' range LO,HI (or LO HI)");
     cli.setting("--bootstrap-resamples", cons.criterion.bootstrap_resamples, "bootstrap: resamples")
         ->check(rl::in_range(1, 10000000));
     cli.setting("--swap-start", cons.swap_start, "environment steps before the first swap test")->check(rl::at_least(0));

@@ -40,7 +40,9 @@ struct CriterionConfig {
   std::string name = "welch";     // welch, mean, margin, bernstein, bootstrap, paired
   double confidence = 0.9;        // 1 - delta
   double margin = 0.0;            // margin: eps (absolute), or a fraction of |mean_target| if relative
-  bool relative_margin = false;   // margin: eps = margin * |mean_target| (the authors' 5% rule: 0.05)
+  bool relative_margin = false;   // margin: eps = margin * |mean_target|. (The authors' code has a plain
+                                  // mean_online > 1.05 mean_target: relative margin 0.05 at confidence 0.5,
+                                  // for a positive target mean.)
   double range_low = 0, range_high = 0;  // bernstein: the returns' known range [low, high]
   int bootstrap_resamples = 10000;  // bootstrap: resamples of each side
 };

@@ -1,6 +1,7 @@
 // swaptest: run a swap criterion of Conservative TD3 on two files of returns (one number per line;
 // online first, target second) and print one JSON object with the decision.
-//   swaptest --criterion welch [--confidence 0.9] [--margin E] [--relative-margin] [--range LO HI] ONLINE TARGET
+//   swaptest --criterion welch [--confidence 0.9] [--margin E] [--relative-margin] [--range LO HI]
+//            [--bootstrap-resamples N] [--seed S] ONLINE TARGET
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -52,11 +53,12 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     app.add_option("--criterion", c.name, "welch, mean, margin, bernstein, bootstrap or paired")
         ->check(CLI::IsMember(rl::stats::criterion_names()));
-    app.add_option("--confidence", c.confidence, "1 - delta")->check(CLI::Range(0.0, 1.0));
-    app.add_option("--margin", c.margin, "margin: eps (absolute, or a fraction of |target mean| with --relative-margin)");
+    app.add_option("--confidence", c.confidence, "1 - delta")->check(rl::in_range(0, 1, rl::kOpen));
+    app.add_option("--margin", c.margin, "margin: eps >= 0 (absolute, or a fraction of |target mean| with --relative-margin)")
+        ->check(rl::in_range(0, 1e12));
     app.add_flag("--relative-margin", c.relative_margin, "margin relative to the target mean");
-    app.add_option("--range", range, "bernstein: LO HI, the returns' known range")->expected(2);
-    app.add_option("--resamples", c.bootstrap_resamples, "bootstrap: resamples")->check(CLI::Range(1, 10000000));
+    app.add_option("--range", range, "bernstein: LO HI (or LO,HI), the returns' known range")->expected(2)->delimiter(',');
+    app.add_option("--bootstrap-resamples", c.bootstrap_resamples, "bootstrap: resamples")->check(CLI::Range(1, 10000000));
     app.add_option("--seed", seed, "bootstrap: seed");
     app.add_option("ONLINE", online_file, "file of the online actor's returns")->required();
     app.add_option("TARGET", target_file, "file of the target actor's returns")->required();
