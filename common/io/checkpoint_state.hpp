@@ -27,7 +27,9 @@ class CheckpointState {
   void i64(const std::string& name, std::int64_t& x) { tensors_.push_back(nn::scalar(name, x)); }
   // Doubles and other 8-byte values travel as int64 bit patterns, so they come back exactly.
   void f64(const std::string& name, double& x) { words(name, &x, 1); }
-  void f64s(const std::string& name, std::vector<double>& v) { words(name, v.data(), static_cast<Eigen::Index>(v.size())); }
+  void f64s(const std::string& name, std::vector<double>& v) {
+    if (!v.empty()) words(name, v.data(), static_cast<Eigen::Index>(v.size()));  // an empty one has nothing to save
+  }
   void boolean(const std::string& name, bool& b) {
     auto& w = stage(1);
     pre_.push_back([&b, &w] { w[0] = b; });

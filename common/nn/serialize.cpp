@@ -89,7 +89,8 @@ void load_tensors(const std::filesystem::path& path, const std::vector<NamedTens
   }
   if (r.pos() != bytes.size() - 8) r.fail("unexpected bytes after the last tensor");
   // Second pass: everything matched, so copy.
-  for (std::size_t i = 0; i < tensors.size(); ++i) std::memcpy(tensors[i].data, sources[i], tensors[i].bytes());
+  for (std::size_t i = 0; i < tensors.size(); ++i)
+    if (tensors[i].bytes() > 0) std::memcpy(tensors[i].data, sources[i], tensors[i].bytes());
 }
 
 namespace {

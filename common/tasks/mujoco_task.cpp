@@ -186,7 +186,9 @@ void MujocoTask::set_state(const TaskState& s) {
   check(s.obs, obs_dim_, "observation");
   mj_resetData(m, data_);
   data_->time = s.time;
-  auto put = [](double* dst, const std::vector<double>& v) { std::memcpy(dst, v.data(), v.size() * sizeof(double)); };
+  auto put = [](double* dst, const std::vector<double>& v) {
+    if (!v.empty()) std::memcpy(dst, v.data(), v.size() * sizeof(double));  // (act is empty: no actuator state)
+  };
   put(data_->qpos, s.qpos);
   put(data_->qvel, s.qvel);
   put(data_->act, s.act);
