@@ -3,7 +3,11 @@
 # (the machine is noisy): bench_td3_update times chapter 07's TD3 update alone on a fixed batch;
 # ch07_td3 runs the whole loop (environment steps, replay sampling, the same updates, and an
 # evaluation of both actors every 1,000 steps, five times as often as the default) on Hopper and
-# HalfCheetah. Prints each round and the ratio of the best rates. Writes tools/bench/results/loop.txt.
+# HalfCheetah. Prints each round, the ratio of the best rates, and, measured inside each loop run (so
+# free of the machine's drift between runs), the share of its wall time spent in the updates and in
+# the evaluations. NOTE: the benchmark's rate is its best of 9 short rounds, the loop's an average
+# over the whole run, which biases the first ratio against the loop on a noisy machine; the shares
+# are the cleaner measure of the loop's own overhead. Writes tools/bench/results/loop.txt.
 #   bash scripts/loop_throughput.sh [ROUNDS] [STEPS]     (defaults 3 and 6000; about 5 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +31,11 @@ mkdir -p "$out"
       "$bin/ch07_td3" --task "$task" --total-timesteps "$steps" --random-steps 1000 --learning-starts 1000 \
           --eval-freq 1000 --out "$tmp/run" --quiet > /dev/null
       loop=$(sed -n 's/.*"steps_per_second": *\([0-9.e+]*\).*/\1/p' "$tmp/run/summary.json")
-      echo "$task round $r: benchmark $bench updates/s, whole loop $loop steps/s"
+      # In the same run: the share of the loop's wall time spent inside the updates and the evaluations.
+      share=$(awk -F': ' '/"update_seconds"/ { u = $2 + 0 } /"evaluation_seconds"/ { e = $2 + 0 } /"wall_seconds"/ { w = $2 + 0 }
+                         END { printf "updates %.1f%%, evaluations %.1f%%, the rest %.1f%% of the loop", 100 * u / w, 100 * e / w, 100 * (1 - (u + e) / w) }' \
+              "$tmp/run/summary.json")
+      echo "$task round $r: benchmark $bench updates/s, whole loop $loop steps/s ($share)"
       best_bench=$(awk -v a="$best_bench" -v b="$bench" 'BEGIN { print (b > a ? b : a) }')
       best_loop=$(awk -v a="$best_loop" -v b="$loop" 'BEGIN { print (b > a ? b : a) }')
     done

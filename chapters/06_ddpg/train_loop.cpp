@@ -171,6 +171,9 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   };
 
   const auto start = Clock::now();
+  // Time inside the updates and inside the evaluations in this process, for the loop's overhead
+  // (summary.json; not checkpointed: wall times are the one thing a resume does not reproduce).
+  double update_seconds = 0, eval_seconds = 0;
   auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - start).count(); };
 
   auto write_checkpoint = [&] {
@@ -268,6 +271,12 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   };
   auto evaluate_actor = [&](rl::nn::Mlp& actor) { return evaluate_actor_with(actor, eval_rng); };
   auto evaluate = [&] {
+    const auto t0 = Clock::now();
+    struct Add {
+      double& total;
+      Clock::time_point t0;
+      ~Add() { total += std::chrono::duration<double>(Clock::now() - t0).count(); }
+    } add{eval_seconds, t0};
     auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
       double s = 0;
       for (const auto& e : r) s += e.ret;
@@ -305,6 +314,12 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       next_obs_f(static_cast<std::size_t>(obs_dim));
   std::vector<double> env_action(static_cast<std::size_t>(act_dim));
   auto learn = [&](std::int64_t iterations) {
+    const auto t0 = Clock::now();
+    struct Add {
+      double& total;
+      Clock::time_point t0;
+      ~Add() { total += std::chrono::duration<double>(Clock::now() - t0).count(); }
+    } add{update_seconds, t0};
     for (std::int64_t k = 0; k < iterations; ++k) {
       buffer.sample(cfg.batch_size, replay_rng, batch);
       last_stats = agent.train(batch);
@@ -383,6 +398,9 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   summary["wall_seconds"] = elapsed();
   summary["steps_per_second"] = static_cast<double>(step) / elapsed();
   summary["resumed"] = resumes;
+  // This process only (a resumed run counts from its resume): the share of wall time in updates.
+  summary["update_seconds"] = update_seconds;
+  summary["evaluation_seconds"] = eval_seconds;
   if (hooks.summary) hooks.summary(summary);
   folder.save("summary.json", summary);
   fs::remove_all(checkpoint_dir);  // a finished run needs no checkpoint
