@@ -59,6 +59,8 @@ class Ddpg final : public Agent {
 // An actor: obs -> hidden (ReLU) -> act (tanh), initialised as `init` says. Shared with TD3.
 rl::nn::Mlp make_actor(int obs_dim, int act_dim, const std::vector<int>& hidden, const std::string& init, rl::Rng& rng);
 void init_critic(Critic& critic, const std::string& init, rl::Rng& rng);
+// Adam's settings with a learning rate and an L2 weight decay (the rest PyTorch's defaults). Shared with TD3.
+rl::nn::AdamConfig adam_config(double learning_rate, double weight_decay = 0.0);
 // The networks of a critic in a checkpoint.
 void checkpoint_critic(rl::CheckpointState& state, Critic& critic, CriticOptimizer* opt, const std::string& prefix);
 

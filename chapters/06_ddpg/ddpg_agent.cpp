@@ -34,14 +34,12 @@ void checkpoint_critic(rl::CheckpointState& state, Critic& critic, CriticOptimiz
   }
 }
 
-namespace {
-rl::nn::AdamConfig adam_config(double lr, double weight_decay = 0.0) {
+rl::nn::AdamConfig adam_config(double lr, double weight_decay) {
   rl::nn::AdamConfig c;
   c.learning_rate = lr;
   c.weight_decay = weight_decay;
   return c;
 }
-}  // namespace
 
 Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, rl::Rng& init_rng)
     : config_(config),

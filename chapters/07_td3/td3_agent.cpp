@@ -16,15 +16,6 @@ double beta_integer(rl::Rng& rng, int a, int b) {
   return x / (x + y);
 }
 
-namespace {
-rl::nn::AdamConfig adam_config(double lr, double weight_decay = 0.0) {
-  rl::nn::AdamConfig c;
-  c.learning_rate = lr;
-  c.weight_decay = weight_decay;
-  return c;
-}
-}  // namespace
-
 Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, rl::Rng& init_rng, rl::Rng noise_rng)
     : config_(config),
       actor_(ch06::make_actor(obs_dim, act_dim, config.base.hidden, config.base.init, init_rng)),
@@ -33,9 +24,9 @@ Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, rl::Rng& init_rng, r
       critic2_(critic1_),
       critic1_target_(critic1_),
       critic2_target_(critic1_),
-      actor_adam_(actor_.parameters().size(), adam_config(config.base.actor_learning_rate)),
-      critic1_opt_(critic1_, adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
-      critic2_opt_(critic1_, adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
+      actor_adam_(actor_.parameters().size(), ch06::adam_config(config.base.actor_learning_rate)),
+      critic1_opt_(critic1_, ch06::adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
+      critic2_opt_(critic1_, ch06::adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
       noise_rng_(noise_rng) {
   ch06::init_critic(critic1_, config.base.init, init_rng);
   ch06::init_critic(critic2_, config.base.init, init_rng);  // independent of critic 1
