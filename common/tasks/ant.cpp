@@ -15,7 +15,7 @@ namespace {
 
 class Ant final : public MujocoTask {
  public:
-  explicit Ant(const TaskOptions& options) : MujocoTask({"Ant", "ant.xml", 111, 5}, options) {
+  explicit Ant(const TaskOptions& options) : MujocoTask({"Ant", "ant.xml", 111, 5, {0.1, VelocityNoise::normal}}, options) {
     torso_ = body_id("torso");
   }
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Ant>(*this); }
@@ -33,12 +33,6 @@ class Ant final : public MujocoTask {
   }
 
  private:
-  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
-    // NOTE: the noise goes onto the raw quaternion too, which v2 does not renormalise.
-    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.1);
-    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
-    normal_noise(rng, qvel, zero.data(), model_->nv, 0.1);
-  }
   // v2 reads the torso's position through get_body_com, which is data.xpos (the body frame).
   double progress_x() const override { return data_->xpos[3 * torso_]; }
   bool needs_contact_forces() const override { return true; }

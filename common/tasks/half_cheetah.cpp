@@ -11,7 +11,7 @@ namespace {
 class HalfCheetah final : public MujocoTask {
  public:
   explicit HalfCheetah(const TaskOptions& options)
-      : MujocoTask({"HalfCheetah", "half_cheetah.xml", 17, 5}, options) {}
+      : MujocoTask({"HalfCheetah", "half_cheetah.xml", 17, 5, {0.1, VelocityNoise::normal}}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<HalfCheetah>(*this); }
 
   std::vector<std::string> observation_names() const override {
@@ -20,11 +20,6 @@ class HalfCheetah final : public MujocoTask {
   }
 
  private:
-  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
-    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.1);
-    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
-    normal_noise(rng, qvel, zero.data(), model_->nv, 0.1);  // NOTE: normal here, not uniform
-  }
   void reward_and_done(std::span<const double> action, double x_before, StepResult& r) const override {
     r.terms.forward = (data_->qpos[0] - x_before) / dt();
     r.terms.control = -0.1 * squared_norm(action);

@@ -13,7 +13,7 @@ namespace {
 
 class Hopper final : public MujocoTask {
  public:
-  explicit Hopper(const TaskOptions& options) : MujocoTask({"Hopper", "hopper.xml", 11, 4}, options) {}
+  explicit Hopper(const TaskOptions& options) : MujocoTask({"Hopper", "hopper.xml", 11, 4, {0.005, VelocityNoise::uniform}}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Hopper>(*this); }
 
   std::vector<std::string> observation_names() const override {
@@ -21,11 +21,6 @@ class Hopper final : public MujocoTask {
   }
 
  private:
-  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
-    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.005);
-    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
-    uniform_noise(rng, qvel, zero.data(), model_->nv, 0.005);
-  }
   void reward_and_done(std::span<const double> action, double x_before, StepResult& r) const override {
     r.terms = ch05::hopper_reward(x_before, data_->qpos[0], dt(), action);
     r.terminated = ch05::hopper_terminated({data_->qpos, 6}, {data_->qvel, 6});

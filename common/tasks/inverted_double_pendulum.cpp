@@ -15,7 +15,7 @@ namespace {
 class InvertedDoublePendulum final : public MujocoTask {
  public:
   explicit InvertedDoublePendulum(const TaskOptions& options)
-      : MujocoTask({"InvertedDoublePendulum", "inverted_double_pendulum.xml", 11, 5}, options) {
+      : MujocoTask({"InvertedDoublePendulum", "inverted_double_pendulum.xml", 11, 5, {0.1, VelocityNoise::normal}}, options) {
     tip_ = site_id("tip");
   }
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<InvertedDoublePendulum>(*this); }
@@ -26,11 +26,6 @@ class InvertedDoublePendulum final : public MujocoTask {
   }
 
  private:
-  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
-    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.1);
-    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
-    normal_noise(rng, qvel, zero.data(), model_->nv, 0.1);
-  }
   void reward_and_done(std::span<const double>, double, StepResult& r) const override {
     // site_xpos after mj_step is the tip at the start of the last substep, as v2 read it.
     const double x = data_->site_xpos[3 * tip_], y = data_->site_xpos[3 * tip_ + 2];

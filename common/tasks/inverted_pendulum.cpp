@@ -12,17 +12,12 @@ namespace {
 class InvertedPendulum final : public MujocoTask {
  public:
   explicit InvertedPendulum(const TaskOptions& options)
-      : MujocoTask({"InvertedPendulum", "inverted_pendulum.xml", 4, 2}, options) {}
+      : MujocoTask({"InvertedPendulum", "inverted_pendulum.xml", 4, 2, {0.01, VelocityNoise::uniform}}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<InvertedPendulum>(*this); }
 
   std::vector<std::string> observation_names() const override { return {"cart_x", "pole_angle", "v_cart", "w_pole"}; }
 
  private:
-  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
-    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.01);
-    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
-    uniform_noise(rng, qvel, zero.data(), model_->nv, 0.01);
-  }
   void reward_and_done(std::span<const double>, double, StepResult& r) const override {
     r.terms.healthy = 1.0;
     bool finite = true;

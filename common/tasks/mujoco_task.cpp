@@ -35,7 +35,7 @@ std::string task_model_dir() {
 }
 
 MujocoTask::MujocoTask(const Spec& spec, const TaskOptions& options)
-    : name_(spec.name), obs_dim_(spec.obs_dim), frame_skip_(spec.frame_skip), options_(options) {
+    : name_(spec.name), obs_dim_(spec.obs_dim), frame_skip_(spec.frame_skip), reset_noise_(spec.reset_noise), options_(options) {
   silence_mujoco_warnings();
   if (options_.max_episode_steps < 1)
     throw UsageError(fmt::format("{}: max_episode_steps must be >= 1, got {}", name_, options_.max_episode_steps));
@@ -60,6 +60,7 @@ MujocoTask::MujocoTask(const MujocoTask& other)
       name_(other.name_),
       obs_dim_(other.obs_dim_),
       frame_skip_(other.frame_skip_),
+      reset_noise_(other.reset_noise_),
       options_(other.options_),
       act_low_(other.act_low_),
       act_high_(other.act_high_),
@@ -85,7 +86,7 @@ double MujocoTask::progress_x() const { return data_->qpos[0]; }
 void MujocoTask::reset(Rng& rng) {
   const mjModel* m = model_.get();
   mj_resetData(m, data_);
-  if (options_.reset_noise) reset_noise(rng, data_->qpos, data_->qvel);
+  if (options_.reset_noise) add_reset_noise(rng);
   mj_forward(m, data_);
   if (needs_contact_forces() && options_.contact_forces) mj_rnePostConstraint(m, data_);
   steps_ = 0;
@@ -203,12 +204,11 @@ void MujocoTask::set_state(const TaskState& s) {
   obs_ = s.obs;
 }
 
-void MujocoTask::uniform_noise(Rng& rng, double* x, const double* base, int n, double scale) {
-  for (int i = 0; i < n; ++i) x[i] = base[i] + rng.uniform(-scale, scale);
-}
-
-void MujocoTask::normal_noise(Rng& rng, double* x, const double* base, int n, double scale) {
-  for (int i = 0; i < n; ++i) x[i] = base[i] + scale * rng.normal();
+void MujocoTask::add_reset_noise(Rng& rng) {
+  const double s = reset_noise_.scale;
+  for (int i = 0; i < model_->nq; ++i) data_->qpos[i] = model_->qpos0[i] + rng.uniform(-s, s);
+  for (int i = 0; i < model_->nv; ++i)
+    data_->qvel[i] = reset_noise_.velocity == VelocityNoise::normal ? s * rng.normal() : rng.uniform(-s, s);
 }
 
 double MujocoTask::squared_norm(std::span<const double> a) {

@@ -117,18 +117,23 @@ class MujocoTask {
   void raw_step(std::span<const double> action);
 
  protected:
+  // v2's reset_model, as data: qpos = qpos0 + U(-scale, scale) on every coordinate (Ant's raw
+  // quaternion included, not renormalised), then qvel = U(-scale, scale) or scale * N(0, 1).
+  enum class VelocityNoise { uniform, normal };
+  struct ResetNoise {
+    double scale = 0;
+    VelocityNoise velocity = VelocityNoise::uniform;
+  };
   struct Spec {
     std::string name;          // the task's name (Hopper, ...)
     std::string model_file;    // its MJCF file's name in common/tasks/
     int obs_dim = 0;
     int frame_skip = 1;
+    ResetNoise reset_noise;
   };
   MujocoTask(const Spec& spec, const TaskOptions& options);
   MujocoTask(const MujocoTask& other);
 
-  // v2's reset_model: writes qpos and qvel (noise from rng; the base class has reset the data and
-  // calls mj_forward afterwards).
-  virtual void reset_noise(Rng& rng, double* qpos, double* qvel) const = 0;
   // The coordinate whose change over a step is the forward reward (qpos[0], or Ant's torso xpos).
   virtual double progress_x() const;
   // Reward terms and termination, called after the simulator steps.
@@ -137,8 +142,6 @@ class MujocoTask {
   virtual bool needs_contact_forces() const { return false; }
 
   // Helpers for subclasses.
-  static void uniform_noise(Rng& rng, double* x, const double* base, int n, double scale);
-  static void normal_noise(Rng& rng, double* x, const double* base, int n, double scale);
   static double squared_norm(std::span<const double> a);
   int body_id(const char* name) const;
   int site_id(const char* name) const;
@@ -150,10 +153,12 @@ class MujocoTask {
   template <class T>
   StepResult step_impl(std::span<const T> action);
   void simulate(std::span<const double> action);
+  void add_reset_noise(Rng& rng);
 
   std::string name_;
   int obs_dim_ = 0;
   int frame_skip_ = 1;
+  ResetNoise reset_noise_;
   TaskOptions options_;
   std::vector<double> act_low_, act_high_;
   std::vector<double> obs_, action_buffer_;

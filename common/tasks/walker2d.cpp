@@ -12,7 +12,7 @@ namespace {
 
 class Walker2d final : public MujocoTask {
  public:
-  explicit Walker2d(const TaskOptions& options) : MujocoTask({"Walker2d", "walker2d.xml", 17, 4}, options) {}
+  explicit Walker2d(const TaskOptions& options) : MujocoTask({"Walker2d", "walker2d.xml", 17, 4, {0.005, VelocityNoise::uniform}}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Walker2d>(*this); }
 
   std::vector<std::string> observation_names() const override {
@@ -21,11 +21,6 @@ class Walker2d final : public MujocoTask {
   }
 
  private:
-  void reset_noise(Rng& rng, double* qpos, double* qvel) const override {
-    uniform_noise(rng, qpos, model_->qpos0, model_->nq, 0.005);
-    const std::vector<double> zero(static_cast<std::size_t>(model_->nv), 0.0);
-    uniform_noise(rng, qvel, zero.data(), model_->nv, 0.005);
-  }
   void reward_and_done(std::span<const double> action, double x_before, StepResult& r) const override {
     r.terms.forward = (data_->qpos[0] - x_before) / dt();
     r.terms.healthy = 1.0;
