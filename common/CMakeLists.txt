@@ -9,6 +9,7 @@ add_library(rl_common STATIC
   io/run_folder.cpp
   random/rng.cpp
   rl/replay_buffer.cpp
+  stats/summary.cpp
   tabular/mdp.cpp
   tabular/mdp_file.cpp
   tabular/task_options.cpp

@@ -5,7 +5,7 @@ target_link_libraries(rl_doctest_main PUBLIC doctest::doctest rl_common)
 
 add_executable(test_common
   unit/test_rng.cpp unit/test_cli.cpp unit/test_io.cpp unit/test_progress.cpp unit/test_mdp.cpp
-  unit/test_exercise_markers.cpp unit/test_rl.cpp)
+  unit/test_exercise_markers.cpp unit/test_rl.cpp unit/test_summary.cpp)
 target_link_libraries(test_common PRIVATE rl_doctest_main rl_exercise_markers)
 target_compile_definitions(test_common PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_test(NAME unit COMMAND test_common)

@@ -11,6 +11,7 @@
 
 #include "io/progress.hpp"
 #include "io/run_folder.hpp"
+#include "stats/summary.hpp"
 #include "tasks/mujoco_task.hpp"
 
 namespace {
@@ -19,22 +20,6 @@ struct Config {
   std::string task = "all";       // one task, or all six
   int episodes = 100;             // random-policy episodes per task
   bool contact_forces = true;     // Ant: cfrc_ext from mj_rnePostConstraint (v2 on MuJoCo 1.50)
-};
-
-struct Mean {
-  double sum = 0, sum_sq = 0;
-  int n = 0;
-  void add(double x) {
-    sum += x;
-    sum_sq += x * x;
-    ++n;
-  }
-  double mean() const { return n ? sum / n : 0.0; }
-  double std() const {  // sample standard deviation (ddof 1)
-    if (n < 2) return 0.0;
-    const double m = mean();
-    return std::sqrt(std::max(0.0, (sum_sq - n * m * m) / (n - 1)));
-  }
 };
 
 }  // namespace
@@ -75,7 +60,7 @@ int main(int argc, char** argv) {
       // Separate streams for the resets and the actions of each task.
       rl::Rng reset_rng = rl::Rng::stream(run.seed, "reset/" + name);
       rl::Rng action_rng = rl::Rng::stream(run.seed, "actions/" + name);
-      Mean ret, len;
+      std::vector<double> returns, lengths;
       rl::RewardTerms total_terms;
       int terminated = 0;
       std::vector<double> action(static_cast<std::size_t>(task->act_dim()));
@@ -97,8 +82,8 @@ int main(int argc, char** argv) {
           terms.velocity += r.terms.velocity;
         } while (!task->done());
         total_steps += task->steps();
-        ret.add(episode_return);
-        len.add(task->steps());
+        returns.push_back(episode_return);
+        lengths.push_back(task->steps());
         terminated += r.terminated;
         episodes.row(name, e, episode_return, task->steps(), int(r.terminated), terms.forward, terms.healthy,
                      terms.control, terms.contact, terms.distance, terms.velocity);
@@ -120,12 +105,13 @@ int main(int argc, char** argv) {
       do z = still->step(std::span<const double>(action));
       while (!still->done());
       const double term_fraction = static_cast<double>(terminated) / cfg.episodes;
-      baselines.row(name, cfg.episodes, ret.mean(), ret.std(), len.mean(), len.std(), term_fraction,
+      const rl::stats::Summary ret = rl::stats::summarize(returns), len = rl::stats::summarize(lengths);
+      baselines.row(name, cfg.episodes, ret.mean, ret.std, len.mean, len.std, term_fraction,
                     total_terms.forward, total_terms.healthy, total_terms.control, total_terms.contact,
                     total_terms.distance, total_terms.velocity, still->steps(), int(z.terminated));
       table += fmt::format("{:<23} {:>4} {:>4} {:>8} {:>6.3f}   {:>8.1f} +- {:>5.1f} {:>6.1f} +- {:>5.1f} {:>5.0f}%   {:>4} {}\n",
                  name, task->obs_dim(), task->act_dim(), fmt::format("[{:g},{:g}]", task->act_low()[0], task->act_high()[0]),
-                 task->dt(), ret.mean(), ret.std(), len.mean(), len.std(), 100 * term_fraction, still->steps(),
+                 task->dt(), ret.mean, ret.std, len.mean, len.std, 100 * term_fraction, still->steps(),
                  z.terminated ? "terminated" : "truncated");
     }
     progress.finish();

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
+#include "stats/summary.hpp"
 #include "tasks/mujoco_task.hpp"
 
 namespace ch06 {
@@ -278,9 +279,9 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       ~Add() { total += std::chrono::duration<double>(Clock::now() - t0).count(); }
     } add{eval_seconds, t0};
     auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
-      double s = 0;
-      for (const auto& e : r) s += e.ret;
-      return r.empty() ? 0.0 : s / static_cast<double>(r.size());
+      std::vector<double> returns;
+      for (const auto& e : r) returns.push_back(e.ret);
+      return rl::stats::summarize(returns).mean;
     };
     rl::Rng paired_rng = eval_rng;  // the start states of the online episodes, for --paired-evaluation
     const auto online = evaluate_actor(agent.actor());

@@ -17,19 +17,6 @@ const std::vector<std::string>& criterion_names() {
   return names;
 }
 
-Summary summarize(const std::vector<double>& x) {
-  Summary s;
-  s.n = static_cast<int>(x.size());
-  if (x.empty()) return s;
-  double sum = 0;
-  for (double v : x) sum += v;
-  s.mean = sum / s.n;
-  double ss = 0;
-  for (double v : x) ss += (v - s.mean) * (v - s.mean);
-  s.std = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0.0;
-  return s;
-}
-
 double bernstein_width(int n, double variance, double span, double delta) {
   const double l = std::log(2.0 / delta);
   return std::sqrt(2.0 * variance * l / n) + 7.0 * span * l / (3.0 * (n - 1));

@@ -18,15 +18,10 @@
 #include <vector>
 
 #include "random/rng.hpp"
+#include "stats/summary.hpp"  // Summary, summarize
 
 namespace rl::stats {
 
-struct Summary {
-  int n = 0;
-  double mean = 0;
-  double std = 0;  // sample standard deviation, ddof 1 (0 when n = 1)
-};
-Summary summarize(const std::vector<double>& x);
 
 // Welch's one-sided t-test of H1: mean(x) - shift > mean(y). Exercise 9.1 (solutions/09_conservative_td3/welch.cpp).
 struct WelchResult {

@@ -19,6 +19,7 @@
 
 #include "core/error.hpp"
 #include "io/cli.hpp"
+#include "stats/summary.hpp"
 #include "tasks/mujoco_task.hpp"
 
 namespace {
@@ -115,24 +116,15 @@ void random_policy(rl::MujocoTask& task, int episodes, std::uint64_t seed) {
     returns.push_back(ret);
     lengths.push_back(length);
   }
-  auto mean_std = [](const std::vector<double>& v) {
-    double mean = 0, ss = 0;
-    for (double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
-    for (double x : v) ss += (x - mean) * (x - mean);
-    const double sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
-    return std::pair{mean, sd};
-  };
-  const auto [rm, rs] = mean_std(returns);
-  const auto [lm, ls] = mean_std(lengths);
+  const rl::stats::Summary r = rl::stats::summarize(returns), l = rl::stats::summarize(lengths);
   nlohmann::ordered_json j;
   j["task"] = task.name();
   j["episodes"] = episodes;
   j["seed"] = seed;
-  j["return_mean"] = rm;
-  j["return_std"] = rs;
-  j["length_mean"] = lm;
-  j["length_std"] = ls;
+  j["return_mean"] = r.mean;
+  j["return_std"] = r.std;
+  j["length_mean"] = l.mean;
+  j["length_std"] = l.std;
   j["unstable_steps"] = unstable;
   std::cout << j.dump() << '\n';
 }
