@@ -5,6 +5,8 @@
 //   targets: phi- <- tau phi + (1 - tau) phi-,  theta- <- tau theta + (1 - tau) theta-                          (6.4)
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -55,6 +57,11 @@ class Ddpg final : public Agent {
   Matrix y_;
   std::int64_t iterations_ = 0;
 };
+
+// The agent for `task`, seeded as every chapter seeds it: its parameters from the run's stream
+// "init". The sizes come from the task. One place for the stream's name: chapters 06 and 09 build
+// the same agent from the same seed.
+std::unique_ptr<Ddpg> make_ddpg(const std::string& task, const DdpgConfig& config, std::uint64_t seed);
 
 // An actor: obs -> hidden (ReLU) -> act (tanh), initialised as `init` says. Shared with TD3.
 rl::nn::Mlp make_actor(int obs_dim, int act_dim, const std::vector<int>& hidden, const std::string& init, rl::Rng& rng);

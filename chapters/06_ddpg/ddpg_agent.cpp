@@ -2,6 +2,7 @@
 #include "06_ddpg/ddpg.hpp"
 
 #include "nn/params.hpp"
+#include "tasks/mujoco_task.hpp"
 
 namespace ch06 {
 
@@ -83,6 +84,12 @@ void Ddpg::checkpoint(rl::CheckpointState& state) {
   checkpoint_critic(state, critic_target_, nullptr, "critic_target.");
   state.i64("ddpg.iterations", iterations_);
   state.boolean("ddpg.actor_target_polyak", actor_target_polyak_);
+}
+
+std::unique_ptr<Ddpg> make_ddpg(const std::string& task, const DdpgConfig& config, std::uint64_t seed) {
+  const auto probe = rl::make_task(task);
+  rl::Rng init_rng = rl::Rng::stream(seed, "init");
+  return std::make_unique<Ddpg>(probe->obs_dim(), probe->act_dim(), config, init_rng);
 }
 
 }  // namespace ch06

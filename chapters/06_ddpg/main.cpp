@@ -5,7 +5,6 @@
 
 #include "06_ddpg/settings.hpp"
 #include "06_ddpg/train_loop.hpp"
-#include "tasks/mujoco_task.hpp"
 
 namespace {
 
@@ -53,11 +52,9 @@ int main(int argc, char** argv) {
     const auto default_path = rl::default_run_path("ddpg", loop.task, preset, run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
     ch06::check_loop_config(loop);
-    auto probe = rl::make_task(loop.task);
-    rl::Rng init_rng = rl::Rng::stream(run.seed, "init");
-    ch06::Ddpg agent(probe->obs_dim(), probe->act_dim(), ddpg, init_rng);
+    const auto agent = ch06::make_ddpg(loop.task, ddpg, run.seed);
     const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path);
-    ch06::train(loop, agent, folder, run, "ddpg");
+    ch06::train(loop, *agent, folder, run, "ddpg");
     fmt::print("wrote {}\n", folder.path().string());
     return 0;
   });

@@ -5,7 +5,6 @@
 
 #include "06_ddpg/train_loop.hpp"
 #include "07_td3/settings.hpp"
-#include "tasks/mujoco_task.hpp"
 
 namespace {
 
@@ -40,11 +39,9 @@ int main(int argc, char** argv) {
     const auto default_path = rl::default_run_path("td3", loop.task, preset, run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
     ch06::check_loop_config(loop);
-    auto probe = rl::make_task(loop.task);
-    rl::Rng init_rng = rl::Rng::stream(run.seed, "init");
-    ch07::Td3 agent(probe->obs_dim(), probe->act_dim(), td3, init_rng, rl::Rng::stream(run.seed, "target_noise"));
+    const auto agent = ch07::make_td3(loop.task, td3, run.seed);
     const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path);
-    ch06::train(loop, agent, folder, run, "td3");
+    ch06::train(loop, *agent, folder, run, "td3");
     fmt::print("wrote {}\n", folder.path().string());
     return 0;
   });

@@ -5,6 +5,8 @@
 // Both critics regress onto the same y; the actor climbs Q_phi1 (chapter 06's actor_update).
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,10 @@ class Td3 final : public ch06::Agent {
   bool actor_target_polyak_ = true;
   double trust_region_ = 0;
 };
+
+// The agent for `task`, seeded as every chapter seeds it: parameters from the run's stream "init",
+// target smoothing noise from "target_noise". Chapters 07 and 09 build the same agent from a seed.
+std::unique_ptr<Td3> make_td3(const std::string& task, const Td3Config& config, std::uint64_t seed);
 
 // One draw of Beta(a, b) for whole a, b >= 1: X / (X + Y) with X ~ Gamma(a), Y ~ Gamma(b), each
 // a sum of exponentials. Exact, and our own stream (no <random> distribution).

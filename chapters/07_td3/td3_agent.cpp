@@ -3,6 +3,7 @@
 
 #include "07_td3/td3.hpp"
 #include "nn/params.hpp"
+#include "tasks/mujoco_task.hpp"
 
 namespace ch07 {
 
@@ -87,6 +88,12 @@ void Td3::checkpoint(rl::CheckpointState& state) {
   state.rng("td3.target_noise", noise_rng_);
   state.i64("td3.iterations", iterations_);
   state.boolean("td3.actor_target_polyak", actor_target_polyak_);
+}
+
+std::unique_ptr<Td3> make_td3(const std::string& task, const Td3Config& config, std::uint64_t seed) {
+  const auto probe = rl::make_task(task);
+  rl::Rng init_rng = rl::Rng::stream(seed, "init");
+  return std::make_unique<Td3>(probe->obs_dim(), probe->act_dim(), config, init_rng, rl::Rng::stream(seed, "target_noise"));
 }
 
 }  // namespace ch07

@@ -9,7 +9,6 @@
 #include "07_td3/settings.hpp"
 #include "core/error.hpp"
 #include "09_conservative_td3/conservative.hpp"
-#include "tasks/mujoco_task.hpp"
 
 namespace {
 
@@ -83,14 +82,11 @@ int main(int argc, char** argv) {
     const auto default_path = rl::default_run_path(algo, loop.task, preset, run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
     ch06::check_loop_config(loop);
-    auto probe = rl::make_task(loop.task);
-    rl::Rng init_rng = rl::Rng::stream(run.seed, "init");
     std::unique_ptr<ch06::Agent> agent;
     if (base == "td3")
-      agent = std::make_unique<ch07::Td3>(probe->obs_dim(), probe->act_dim(), td3, init_rng,
-                                          rl::Rng::stream(run.seed, "target_noise"));
+      agent = ch07::make_td3(loop.task, td3, run.seed);
     else
-      agent = std::make_unique<ch06::Ddpg>(probe->obs_dim(), probe->act_dim(), td3.base, init_rng);
+      agent = ch06::make_ddpg(loop.task, td3.base, run.seed);
     ch09::ConservativeRule rule(cons, *agent, run.seed);
     const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path);
     ch06::train(loop, *agent, folder, run, algo, rule.hooks());
