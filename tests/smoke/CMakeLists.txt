@@ -250,6 +250,11 @@ rl_smoke(ch09_bad_confidence RC 2 ONE_LINE STDERR_REGEX "--confidence.*allowed" 
          COMMAND ${bin} --confidence 1.5 --out ${out}_bad)
 rl_smoke(ch09_bad_criterion RC 2 ONE_LINE STDERR_REGEX "--criterion.*allowed: welch" ABSENT ${out}_bad
          COMMAND ${bin} --criterion median --out ${out}_bad)
+rl_smoke(ch09_needs_target RC 2 ONE_LINE STDERR_REGEX "--no-eval-target: the swap test needs" ABSENT ${out}_bad
+         COMMAND ${bin} --no-eval-target --out ${out}_bad)
+# A return outside --range stops the run at its first test, with the return and the range in one line.
+rl_smoke(ch09_bernstein_return_outside_range RC 1 ONE_LINE STDERR_REGEX "the return [0-9.]+ is outside the range \\[0, 0.5\\]"
+         CLEAN ${out}_outside COMMAND ${bin} ${short09} --criterion bernstein --range 0,0.5 --out ${out}_outside --quiet)
 rl_smoke(ch09_one_episode RC 2 ONE_LINE STDERR_REGEX "--eval-episodes 1" ABSENT ${out}_bad
          COMMAND ${bin} --eval-episodes 1 --out ${out}_bad)
 rl_smoke(ch09_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 9\\.[12] is not implemented yet" CLEAN ${scratch}/mine09
