@@ -11,7 +11,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup
 cmake --preset release
-cmake --build --preset release
+# Only what the main job runs (the test command, scripts/test.sh, builds and runs everything).
+cmake --build --preset release --target ch01_value_iteration ch02_policy_iteration ch03_neural_networks \
+  ch07_td3 ch08_random_walk ch09_conservative_td3
 rm -rf runs/main
 mkdir -p runs/main/png
 for chapter in ch01 ch02 ch03 ch08; do bash scripts/figures.sh --only "$chapter" runs/main > /dev/null; done
