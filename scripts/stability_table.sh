@@ -3,10 +3,13 @@
 # for each seed, the standard deviation (ddof 1) of the returns of its last 100 training episodes
 # (episodes.csv) and of the mean returns of its last 20 evaluations of the online and of the target
 # actor (evaluations.csv); the table shows the maximum over seeds, and the swaps per seed.
-# No seed is left out. Prints a Markdown table.
-#   bash scripts/stability_table.sh figures/data/ch09
+# No seed is left out. Prints a Markdown table; --per-seed prints each seed's values instead.
+#   bash scripts/stability_table.sh [--per-seed] figures/data/ch09
 set -euo pipefail
-dir=${1:?usage: stability_table.sh DIR}
+per_seed=false
+if [ "${1:-}" = --per-seed ]; then per_seed=true; shift; fi
+dir=${1:?usage: stability_table.sh [--per-seed] DIR}
+[ -d "$dir" ] || { echo "stability_table.sh: $dir: no such folder" >&2; exit 2; }
 sd_last() {  # sd_last N: sample std of the last N numbers on stdin
   tail -n "$1" | awk '{ x[NR] = $1; s += $1 } END { if (NR < 2) { print "nan"; exit } m = s / NR; for (i = 1; i <= NR; i++) v += (x[i] - m)^2; printf "%.2f", sqrt(v / (NR - 1)) }'
 }
@@ -14,7 +17,11 @@ col() {  # col FILE NAME...: the columns NAME... of a CSV file, by header name, 
   awk -F, -v names="$2" 'NR == 1 { n = split(names, want, " "); for (i = 1; i <= NF; i++) idx[$i] = i; next }
     { line = ""; for (k = 1; k <= n; k++) line = line (k > 1 ? "," : "") $(idx[want[k]]); print line }' "$1"
 }
-echo "| algorithm | task | seeds | max std, last 100 training episodes | max std, last 20 evaluations (online) | max std, last 20 evaluations (target) | swaps per seed |"
+if $per_seed; then
+  echo "| algorithm | task | seed | std, last 100 training episodes | std, last 20 evaluations (online) | std, last 20 evaluations (target) | swaps |"
+else
+  echo "| algorithm | task | seeds | max std, last 100 training episodes | max std, last 20 evaluations (online) | max std, last 20 evaluations (target) | swaps per seed |"
+fi
 echo "|---|---|---|---|---|---|---|"
 for algo_dir in "$dir"/*/; do
   for task_dir in "$algo_dir"*/; do
@@ -31,11 +38,13 @@ for algo_dir in "$dir"/*/; do
       max_on=$(awk -v a="$max_on" -v b="$on" 'BEGIN { print (b > a ? b : a) }')
       max_tg=$(awk -v a="$max_tg" -v b="$tg" 'BEGIN { print (b > a ? b : a) }')
       if [ -f "$seed/swaps.csv" ]; then
-        swaps="$swaps$(col "$seed/swaps.csv" "swap" | awk '{ s += $1 } END { print s + 0 }') "
+        sw=$(col "$seed/swaps.csv" "swap" | awk '{ s += $1 } END { print s + 0 }')
       else
-        swaps="$swaps- "
+        sw=-
       fi
+      swaps="$swaps$sw "
+      if $per_seed; then echo "| $algo | $task | $(basename "$seed") | $tr | $on | $tg | $sw |"; fi
     done
-    echo "| $algo | $task | $n | $max_train | $max_on | $max_tg | ${swaps% } |"
+    if ! $per_seed; then echo "| $algo | $task | $n | $max_train | $max_on | $max_tg | ${swaps% } |"; fi
   done
 done
