@@ -4,7 +4,7 @@
 # 100,000 steps. Runs go to runs/<algo>/InvertedPendulum/<preset>/seed<k>/, two at a time, and are
 # resumable (run the script again after a kill). The results are copied to figures/data/ch09/ and
 # plotted; the stability table is written to figures/data/ch09/table1.md.
-# About 50 minutes on a 2-core machine (a run takes about 10 CPU-minutes). SEEDS="1 2" and STEPS=30000
+# About an hour on a 2-core machine (a run takes 10-17 minutes, two at a time). SEEDS="1 2" and STEPS=30000
 # give the main job's short version. `--collect-only` copies what has finished and plots, running nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
