@@ -2,21 +2,24 @@
 # and the target actor of each, every seed unsmoothed (thin; mean return of 10 deterministic
 # episodes every 1,000 steps) and the mean over seeds (thick). No seed is left out.
 # Data: <data>/ch09/{td3,ctd3}/InvertedPendulum/seed<k>/evaluations.csv (scripts/ch09_results.sh).
+# algos="ctd3 ctd3-no-escape" compares C-TD3 with and without its escape (scripts/ch09_no_escape.sh).
 load "figures/style.gp"
 if (!exists("name")) name = "ch09_figure3"
+if (!exists("algos")) algos = "td3 ctd3"
+label(a) = a eq "td3" ? "TD3" : a eq "ctd3" ? "C-TD3" : a eq "ctd3-no-escape" ? "C-TD3 without the escape" : a
 set terminal pngcairo size 1200,900 enhanced font "DejaVu Sans,11"
 set output out."/".name.".png"
 rows(files, actor) = "< awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) if ($i == \"actor\") c = i; if (NR == 1) print; next } $c == \"".actor."\"' ".files
-set multiplot layout 2,2 title "InvertedPendulum: TD3 (td3-2018) and Conservative TD3 (ctd3), each seed unsmoothed and the mean"
+set multiplot layout 2,2 title (algos eq "td3 ctd3" ? "InvertedPendulum: TD3 (td3-2018) and Conservative TD3 (ctd3), each seed unsmoothed and the mean" : "InvertedPendulum: ".label(word(algos, 1))." and ".label(word(algos, 2)).", each seed unsmoothed and the mean")
 set xlabel "environment step"
 set ylabel "evaluation return"
 set yrange [0:1100]
 set key bottom right
-do for [algo in "td3 ctd3"] {
+do for [algo in algos] {
   do for [actor in "online target"] {
     dir = data."/ch09/".algo."/InvertedPendulum"
     seeds = system("ls -d ".dir."/seed* 2>/dev/null | wc -l") + 0
-    set title (algo eq "td3" ? "TD3" : "C-TD3").", ".actor." actor".sprintf(" (%d seeds)", seeds)
+    set title label(algo).", ".actor." actor".sprintf(" (%d seeds)", seeds)
     plot for [k=1:seeds] rows(dir."/seed".k."/evaluations.csv", actor) using "step":"return" smooth unique with lines lw 1 \
            lc rgb "#9ecae1" title (k == 1 ? "each seed" : ""), \
          rows(dir."/seed*/evaluations.csv", actor) using "step":"return" smooth unique with lines lw 3 lc rgb "#08519c" \

@@ -21,6 +21,7 @@ printf "%-60s %10s %10s %10s %12s %8s %10s\n" run final best last5 "first>=$thre
 for arg in "$@"; do
   if [ -f "$arg/evaluations.csv" ]; then runs=$arg; else runs=$(ls -d "$arg"/seed* 2>/dev/null || true); fi
   for run in $runs; do
+    [ -f "$run/evaluations.csv" ] || { echo "$run: no evaluations.csv yet, skipped" >&2; continue; }
     awk -F, -v t="$threshold" -v run="$run" -v actor="$actor" '
       NR == 1 { for (i = 1; i <= NF; i++) idx[$i] = i; next }
       $(idx["actor"]) == actor { s[$(idx["step"])] += $(idx["return"]); n[$(idx["step"])]++ }
