@@ -2,7 +2,7 @@
 # and the target actor of each, every seed unsmoothed (thin; mean return of 10 deterministic
 # episodes every 1,000 steps) and the mean over seeds (thick). No seed is left out.
 # Data: <data>/ch09/{td3,ctd3}/InvertedPendulum/seed<k>/evaluations.csv (scripts/ch09_results.sh).
-# algos="ctd3 ctd3-no-escape" compares C-TD3 with and without its escape (scripts/ch09_no_escape.sh).
+# algos="ctd3 ctd3-no-escape" compares C-TD3 with and without its escape (VARIANTS=ctd3-no-escape bash scripts/ch09_results.sh).
 load "figures/style.gp"
 if (!exists("name")) name = "ch09_figure3"
 if (!exists("algos")) algos = "td3 ctd3"

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Chapter 09's results: Conservative TD3 (preset ctd3: the paper's settings on the td3-2018 base)
-# against TD3 (td3-2018, evaluated as often, every 1,000 steps) on InvertedPendulum, seeds 1-5 x
-# 100,000 steps. Runs go to runs/<algo>/InvertedPendulum/<preset>/seed<k>/, two at a time, and are
-# resumable (run the script again after a kill). The results are copied to figures/data/ch09/ and
-# plotted; the stability table is written to figures/data/ch09/table1.md.
-# About an hour on a 2-core machine (a run takes 10-17 minutes, two at a time). SEEDS="1 2" and STEPS=30000
-# give the main job's short version. `--collect-only` copies what has finished and plots, running nothing.
+# Chapter 09's results on InvertedPendulum, seeds 1-5 x 100,000 steps, one folder per variant:
+#   ctd3            Conservative TD3, preset ctd3 (the paper's settings on the td3-2018 base)
+#   td3             TD3, td3-2018, evaluated as often (every 1,000 steps)
+#   ctd3-no-escape  ctd3 without the parameter-noise escape (--max-steps-without-swap 0)
+# VARIANTS picks them (default "ctd3 td3"; VARIANTS=ctd3-no-escape for the escape's question).
+# Runs go to runs/<algo>/InvertedPendulum/<folder>/seed<k>/, two at a time, and are resumable (run
+# the script again after a kill). Finished runs are copied to figures/data/ch09/<variant>/ and
+# plotted; the stability table (a row per variant folder there) goes to figures/data/ch09/table1.md.
+# A run takes 10-17 minutes here, two at a time: about an hour for ctd3 and td3, 35 minutes for
+# ctd3-no-escape. SEEDS="1 2" and STEPS=30000 give the main job's short version. `--collect-only`
+# copies what has finished and plots, running nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${RL_BIN:-build/release/bin}  # RL_BIN: a copy of the binaries, so a rebuild cannot change a sweep midway
@@ -13,38 +17,50 @@ seeds=${SEEDS:-1 2 3 4 5}
 steps=${STEPS:-100000}
 runs=${RUNS:-runs}
 data=${DATA:-figures/data}
-one() {  # one EXE ALGO PRESET SEED FLAGS...
-  local exe=$1 algo=$2 preset=$3 seed=$4; shift 4
-  local out=$runs/$algo/InvertedPendulum/$preset/seed$seed
+variants=${VARIANTS:-ctd3 td3}
+variant() {  # variant NAME: prints "EXE ALGO FOLDER FLAGS..."
+  case $1 in
+    ctd3) echo "ch09_conservative_td3 ctd3 ctd3 --preset ctd3" ;;
+    td3) echo "ch07_td3 td3 td3-2018 --preset td3-2018 --eval-freq 1000" ;;
+    ctd3-no-escape) echo "ch09_conservative_td3 ctd3 ctd3-no-escape --preset ctd3 --max-steps-without-swap 0" ;;
+    *) echo "ch09_results.sh: VARIANTS: unknown variant $1; allowed: ctd3, td3, ctd3-no-escape" >&2; return 2 ;;
+  esac
+}
+run_dir() {  # run_dir NAME SEED
+  local spec exe algo folder; spec=$(variant "$1"); read -r exe algo folder _ <<< "$spec"
+  echo "$runs/$algo/InvertedPendulum/$folder/seed$2"
+}
+one() {  # one NAME SEED
+  local spec exe algo folder flags out
+  spec=$(variant "$1"); read -r exe algo folder flags <<< "$spec"
+  out=$(run_dir "$1" "$2")
   # A seed whose results are already in DATA (committed) is not run again: same seed, same build,
-  # same numbers. Delete DATA/ch09 to rerun everything.
-  if [ -f "$data/ch09/$algo/InvertedPendulum/seed$seed/summary.json" ] && [ ! -d "$out" ]; then
-    echo "$algo seed $seed: results already in $data/ch09, not run again"
+  # same numbers. Delete DATA/ch09/<variant> to rerun it.
+  if [ -f "$data/ch09/$1/InvertedPendulum/seed$2/summary.json" ] && [ ! -d "$out" ]; then
+    echo "$1 seed $2: results already in $data/ch09, not run again"
     return 0
   fi
   if [ -f "$out/config.toml" ]; then
     "$bin/$exe" --out "$out" --resume --quiet
   else
-    "$bin/$exe" --task InvertedPendulum --preset "$preset" --seed "$seed" --total-timesteps "$steps" "$@" --out "$out" --quiet
+    # shellcheck disable=SC2086  # flags: several words
+    "$bin/$exe" --task InvertedPendulum $flags --seed "$2" --total-timesteps "$steps" --out "$out" --quiet
   fi
 }
-export -f one
+export -f variant run_dir one
 export bin steps runs data
+for v in $variants; do variant "$v" > /dev/null; done  # refuse an unknown name before running anything
 # --collect-only: copy the finished runs, make the table and the figure, run nothing (for a sweep
 # that is still going, or was stopped).
 if [ "${1:-}" != --collect-only ]; then
-{
-  for s in $seeds; do
-    echo "ch09_conservative_td3 ctd3 ctd3 $s"
-    echo "ch07_td3 td3 td3-2018 $s --eval-freq 1000"
-  done
-} | parallel --will-cite -j 2 --colsep ' ' --halt soon,fail=1 one {1} {2} {3} {4} {5} {6}
+  for s in $seeds; do for v in $variants; do echo "$v $s"; done; done |
+    parallel --will-cite -j 2 --colsep ' ' --halt soon,fail=1 one {1} {2}
 fi
 
-for algo_preset in ctd3/ctd3 td3/td3-2018; do
-  for run in "$runs"/${algo_preset%/*}/InvertedPendulum/${algo_preset#*/}/seed*; do
+for v in $variants; do
+  for run in "$(dirname "$(run_dir "$v" 1)")"/seed*; do
     [ -f "$run/summary.json" ] || continue  # an unfinished run is not copied
-    dest=$data/ch09/${algo_preset%/*}/InvertedPendulum/$(basename "$run")
+    dest=$data/ch09/$v/InvertedPendulum/$(basename "$run")
     rm -rf "$dest" && mkdir -p "$dest"
     cp "$run"/*.csv "$run"/config.toml "$run"/config.json "$run"/summary.json "$dest"/
   done

@@ -62,7 +62,7 @@ for script in figures/*.gp; do
   echo "+ gnuplot $script -> $dest/png/"
   gnuplot -e "data='$data'; out='$dest/png'" "$script"
 done
-# Chapter 09's second figure: C-TD3 with and without its escape, when scripts/ch09_no_escape.sh has run.
+# Chapter 09's second figure: C-TD3 with and without its escape, when its runs exist (VARIANTS=ctd3-no-escape bash scripts/ch09_results.sh).
 if want ch09 && [ -d "$data/ch09/ctd3-no-escape" ]; then
   echo "+ gnuplot figures/ch09_figure3.gp (algos: ctd3 ctd3-no-escape) -> $dest/png/"
   gnuplot -e "data='$data'; out='$dest/png'; name='ch09_no_escape'; algos='ctd3 ctd3-no-escape'" figures/ch09_figure3.gp
