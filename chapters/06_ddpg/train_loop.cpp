@@ -18,6 +18,21 @@ namespace ch06 {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+namespace {
+// Adds the seconds from its construction to its destruction to `total`: one scope's share of the run.
+class AddElapsed {
+ public:
+  explicit AddElapsed(double& total) : total_(total), start_(Clock::now()) {}
+  AddElapsed(const AddElapsed&) = delete;
+  AddElapsed& operator=(const AddElapsed&) = delete;
+  ~AddElapsed() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  double& total_;
+  Clock::time_point start_;
+};
+}  // namespace
+
 void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--task", cfg.task, "MuJoCo task")->check(rl::one_of(rl::task_names()));
   cli.setting("--total-timesteps", cfg.total_timesteps, "environment steps")->check(rl::in_range(1, 1e9));
@@ -272,12 +287,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   };
   auto evaluate_actor = [&](rl::nn::Mlp& actor) { return evaluate_actor_with(actor, eval_rng); };
   auto evaluate = [&] {
-    const auto t0 = Clock::now();
-    struct Add {
-      double& total;
-      Clock::time_point t0;
-      ~Add() { total += std::chrono::duration<double>(Clock::now() - t0).count(); }
-    } add{eval_seconds, t0};
+    const AddElapsed timing(eval_seconds);
     auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
       std::vector<double> returns;
       for (const auto& e : r) returns.push_back(e.ret);
@@ -315,12 +325,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       next_obs_f(static_cast<std::size_t>(obs_dim));
   std::vector<double> env_action(static_cast<std::size_t>(act_dim));
   auto learn = [&](std::int64_t iterations) {
-    const auto t0 = Clock::now();
-    struct Add {
-      double& total;
-      Clock::time_point t0;
-      ~Add() { total += std::chrono::duration<double>(Clock::now() - t0).count(); }
-    } add{update_seconds, t0};
+    const AddElapsed timing(update_seconds);
     for (std::int64_t k = 0; k < iterations; ++k) {
       buffer.sample(cfg.batch_size, replay_rng, batch);
       last_stats = agent.train(batch);

@@ -22,7 +22,6 @@
 
 namespace rl::stats {
 
-
 // Welch's one-sided t-test of H1: mean(x) - shift > mean(y). Exercise 9.1 (solutions/09_conservative_td3/welch.cpp).
 struct WelchResult {
   double statistic = 0;  // t = (mean_x - shift - mean_y) / sqrt(s_x^2 / n_x + s_y^2 / n_y)
