@@ -49,6 +49,14 @@ bool parse_double(const std::string& text, double& value) {
   return ec == std::errc() && ptr == end && std::isfinite(value);
 }
 
+// The lines of a settings_toml() text as (key, whole line), in order.
+std::vector<std::pair<std::string, std::string>> setting_lines(const std::string& toml) {
+  std::vector<std::pair<std::string, std::string>> lines;
+  std::istringstream in(toml);
+  for (std::string line; std::getline(in, line);) lines.emplace_back(line.substr(0, line.find(" = ")), line);
+  return lines;
+}
+
 }  // namespace
 
 CLI::Validator in_range(double low, double high, Bounds bounds) {
@@ -182,13 +190,22 @@ void Cli::parse(int argc, const char* const* argv) {
   const std::string saved = read_file(saved_path);
   const std::string merged = settings_toml();
   if (merged != saved) {
-    // Name the first setting that the command line changed.
-    std::istringstream a(merged), b(saved);
-    for (std::string la, lb; std::getline(a, la) && std::getline(b, lb);) {
-      if (la != lb)
-        throw UsageError("--resume: the command line changes a saved setting (saved: " + lb +
-                         "; given: " + la + "); omit it or start a new run");
-    }
+    // Settings the saved file lacks: it was written by a build that did not have them (the config
+    // parser has already refused settings this build does not know).
+    const auto given = setting_lines(merged), was = setting_lines(saved);
+    std::string missing;
+    for (const auto& [key, line] : given)
+      if (std::none_of(was.begin(), was.end(), [&](const auto& w) { return w.first == key; }))
+        missing += (missing.empty() ? "" : ", ") + key;
+    if (!missing.empty())
+      throw UsageError("--resume: " + saved_path.string() + " was written by a build without the settings " + missing +
+                       "; finish the run with that build, or start a new run");
+    // Else name the first setting that the command line changed.
+    for (const auto& [key, line] : given)
+      for (const auto& [saved_key, saved_line] : was)
+        if (saved_key == key && saved_line != line)
+          throw UsageError("--resume: the command line changes a saved setting (saved: " + saved_line +
+                           "; given: " + line + "); omit it or start a new run");
     throw UsageError("--resume: " + saved_path.string() + " does not match this program's settings");
   }
 }

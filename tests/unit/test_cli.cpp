@@ -146,4 +146,18 @@ TEST_SUITE("common") {
     CHECK(error_of({"--out", (dir / "nothing").string(), "--resume"}).find("holds no run") != std::string::npos);
     std::filesystem::remove_all(dir);
   }
+
+  TEST_CASE("cli: --resume of a run saved by a build with fewer settings names the missing ones") {
+    const auto dir = temp_dir("resume_old_build");
+    const std::string toml = parse({"--gamma", "0.3"}).cli->settings_toml();
+    const auto at = toml.find("iterations = ");
+    REQUIRE(at != std::string::npos);
+    std::string older = toml;
+    older.erase(at, toml.find('\n', at) + 1 - at);  // as if this build had added --iterations since
+    rl::write_file_atomic(dir / "config.toml", older);
+    const std::string message = error_of({"--out", dir.string(), "--resume"});
+    CHECK(message.find("written by a build without the settings iterations;") != std::string::npos);
+    CHECK(message.find("changes a saved setting") == std::string::npos);
+    std::filesystem::remove_all(dir);
+  }
 }
