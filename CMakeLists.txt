@@ -15,7 +15,7 @@ option(RL_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(RL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RL_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 
-# Every executable lands in one bin/ folder of the build (shared/INTERFACES.md).
+# Every executable lands in one bin/ folder of the build (docs/interfaces.md).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
@@ -24,6 +24,7 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(doctest REQUIRED CONFIG)
 find_package(mujoco REQUIRED CONFIG)
+find_package(dnnl 2.6 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
 find_program(GNUPLOT gnuplot)
 

@@ -1,4 +1,4 @@
-# The exercise system's build rules (shared/INTERFACES.md, "Exercises").
+# The exercise system's build rules (docs/interfaces.md, "Exercises").
 #
 # rl_exercise_library(01_value_iteration SOURCES value_iteration.cpp [COMMON files...] LINK ...)
 #   builds solutions_01_value_iteration from solutions/01_value_iteration/<sources> and

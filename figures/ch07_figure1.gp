@@ -1,7 +1,7 @@
 # The paper's Figure 1: TD3's individual, unsmoothed learning curves (thin; mean return of 10
 # deterministic evaluation episodes of the online actor, every 5,000 steps) and their mean over
 # seeds (thick), on Hopper and InvertedPendulum. The published TD3 curves (sfujim/TD3,
-# shared/reference/algorithms.md 2.3) give about 2400 on Hopper at 300,000 steps (seeds 900-3550).
+# docs/reference/algorithms.md 2.3) give about 2400 on Hopper at 300,000 steps (seeds 900-3550).
 # Data: <data>/ch07/td3/<Task>/seed<k>/evaluations.csv from ch07_td3 (scripts/ch07_results.sh).
 load "figures/style.gp"
 set terminal pngcairo size 1200,500 enhanced font "DejaVu Sans,11"

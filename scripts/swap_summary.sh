@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Per run of Conservative TD3: how many swap tests, swaps and parameter-noise escapes, and at which
-# steps, from swaps.csv (columns by name, INTERFACES.md plus `escape`); and after each escape the
+# steps, from swaps.csv (columns by name, docs/interfaces.md plus `escape`); and after each escape the
 # online actor's mean return at the next evaluation (evaluations.csv), "-" when none followed.
 # For the chapter texts.
 #   bash scripts/swap_summary.sh DIR...   (a run folder, or a folder of seed<k> run folders)

@@ -5,8 +5,10 @@ rl_exercise_library(02_policy_iteration SOURCES policy_iteration.cpp LINK soluti
 # The network layer: common/nn plus the three functions a learner writes in chapter 03. Every deep
 # RL chapter links solutions_03_neural_networks.
 rl_exercise_library(03_neural_networks SOURCES backward.cpp adam_update.cpp
-  COMMON common/nn/linear.cpp common/nn/activations.cpp common/nn/mlp.cpp common/nn/loss.cpp
-         common/nn/adam.cpp common/nn/params.cpp common/nn/serialize.cpp common/nn/gradcheck.cpp)
+  COMMON common/nn/backend.cpp common/nn/matmul.cpp common/nn/linear.cpp common/nn/activations.cpp common/nn/mlp.cpp common/nn/loss.cpp
+         common/nn/adam.cpp common/nn/params.cpp common/nn/serialize.cpp common/nn/gradcheck.cpp
+  # oneDNN's kernels (nn/matmul.cpp); gomp for omp_set_num_threads (oneDNN's threads are OpenMP's)
+  LINK DNNL::dnnl gomp)
 rl_exercise_library(04_dqn SOURCES dqn.cpp sum_tree.cpp LINK solutions_03_neural_networks)
 # The MuJoCo task layer (common/tasks, common/rl/evaluation) plus Hopper's reward and termination,
 # which a learner writes in chapter 05. Every chapter from 05 on links solutions_05_mujoco_tasks.

@@ -16,6 +16,11 @@ add_executable(test_nn unit/test_nn.cpp)
 target_link_libraries(test_nn PRIVATE rl_doctest_main solutions_03_neural_networks)
 add_test(NAME unit_nn COMMAND test_nn)
 set_tests_properties(unit_nn PROPERTIES LABELS "unit")
+# Its two backends (Eigen, oneDNN) against each other, and the gradient checks on both.
+add_executable(test_nn_backend unit/test_nn_backend.cpp)
+target_link_libraries(test_nn_backend PRIVATE rl_doctest_main solutions_03_neural_networks)
+add_test(NAME unit_nn_backend COMMAND test_nn_backend)
+set_tests_properties(unit_nn_backend PROPERTIES LABELS "unit")
 if(NOT RL_SANITIZE)  # the sanitizers own malloc; this test replaces it to count allocations
   add_executable(test_nn_alloc unit/test_nn_alloc.cpp)
   target_link_libraries(test_nn_alloc PRIVATE rl_doctest_main rl_td3_step)
@@ -64,5 +69,13 @@ set_tests_properties(exercises_up_to_date exercises_fail_as_shipped exercises_so
 file(GLOB chapter_texts ${CMAKE_SOURCE_DIR}/chapters/*/README.md)
 add_test(NAME chapter_listings_match_code COMMAND check_listings ${CMAKE_SOURCE_DIR} ${chapter_texts})
 set_tests_properties(chapter_listings_match_code PROPERTIES LABELS "unit")
+
+# Every relative Markdown link, anchor and backticked path of the tracked files resolves, and no
+# file points outside the repository (tools/listings/check_references.cpp); and the checker
+# does fail: on a throw-away git repository with one problem of each kind.
+add_test(NAME repository_references_resolve COMMAND check_references ${CMAKE_SOURCE_DIR})
+add_test(NAME check_references_catches_problems COMMAND ${CMAKE_COMMAND} -DCHECKER=$<TARGET_FILE:check_references>
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_references_fixture -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_references.cmake)
+set_tests_properties(repository_references_resolve check_references_catches_problems PROPERTIES LABELS "unit")
 
 add_subdirectory(smoke)

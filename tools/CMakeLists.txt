@@ -24,3 +24,8 @@ target_link_libraries(swaptest PRIVATE solutions_09_conservative_td3)
 # The chapter texts' code listings against the code.
 add_executable(check_listings listings/check_listings.cpp)
 target_link_libraries(check_listings PRIVATE rl_warnings)
+
+# The repository's references to itself: Markdown links and anchors, backticked paths, no
+# paths outside the repository (tests/CMakeLists.txt runs it on the source tree).
+add_executable(check_references listings/check_references.cpp)
+target_link_libraries(check_references PRIVATE rl_warnings fmt::fmt)

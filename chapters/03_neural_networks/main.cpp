@@ -11,6 +11,7 @@
 #include "io/progress.hpp"
 #include "io/run_folder.hpp"
 #include "nn/adam.hpp"
+#include "nn/backend.hpp"
 #include "nn/gradcheck.hpp"
 #include "nn/loss.hpp"
 #include "nn/mlp.hpp"
@@ -22,6 +23,7 @@ using rl::nn::Matrix;
 
 struct Config {
   std::string problem = "both";      // "1d", "2d" or "both"
+  std::string backend = rl::nn::kDefaultBackend;  // the network layer's matrix library
   int hidden = 64;                   // units in each of the two hidden layers
   std::string activation = "relu";   // hidden activation: "relu" or "tanh"
   std::string loss = "mse";          // "mse" or "huber"
@@ -104,8 +106,10 @@ int main(int argc, char** argv) {
     cli.setting("--eval-freq", cfg.eval_freq, "steps between rows of training.csv")->check(rl::at_least(1));
     cli.setting("--train-points", cfg.train_points, "training samples (the 2-d problem uses 4x)")->check(rl::at_least(1));
     cli.setting("--noise", cfg.noise, "noise std on the 1-d targets")->check(rl::at_least(0));
+    cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
+    rl::nn::set_backend(cfg.backend);
     const auto default_path = rl::default_run_path("neural_networks", cfg.problem, "default", run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;  // --resume of a finished run
     const auto start_time = std::chrono::steady_clock::now();
@@ -178,7 +182,7 @@ int main(int argc, char** argv) {
     }
     summary["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
 
-    const auto folder = rl::RunFolder::open(cli, run, default_path);
+    const auto folder = rl::RunFolder::open(cli, run, default_path, 1, rl::nn::backend_json());
     folder.save("gradient_check.csv", gradient_check);
     folder.save("training.csv", training);
     if (fit_1d.size()) folder.save("fit_1d.csv", fit_1d);

@@ -9,6 +9,7 @@
 #include "04_dqn/dqn.hpp"
 #include "io/progress.hpp"
 #include "io/run_folder.hpp"
+#include "nn/backend.hpp"
 #include "rl/sum_tree.hpp"
 #include "tasks/cartpole.hpp"
 
@@ -18,6 +19,7 @@ using ch04::Matrix;
 
 struct Config {
   std::string task = "CartPole";     // the only task of this chapter
+  std::string backend = rl::nn::kDefaultBackend;  // the network layer's matrix library
   std::int64_t total_timesteps = 100000;  // environment steps
   std::int64_t buffer_size = 50000;  // replay capacity
   int batch_size = 64;               // transitions per gradient step
@@ -81,8 +83,10 @@ int main(int argc, char** argv) {
     cli.setting("--eval-episodes", cfg.eval_episodes, "greedy episodes per evaluation")->check(rl::in_range(1, 10000));
     cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
         ->check(rl::at_least(1));
+    cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
+    rl::nn::set_backend(cfg.backend);
     const auto default_path =
         rl::default_run_path("dqn", cfg.task, cfg.prioritized ? "prioritized" : "default", run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
@@ -195,7 +199,7 @@ int main(int argc, char** argv) {
     progress.finish();
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-    const auto folder = rl::RunFolder::open(cli, run, default_path);
+    const auto folder = rl::RunFolder::open(cli, run, default_path, 1, rl::nn::backend_json());
     folder.save("episodes.csv", episodes);
     folder.save("evaluations.csv", evaluations);
     folder.save("losses.csv", losses);

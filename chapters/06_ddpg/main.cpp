@@ -19,7 +19,7 @@ void apply_preset(const std::string& name, ch06::DdpgConfig& ddpg, ch06::LoopCon
     ddpg.hidden = {400, 300};
     ddpg.actor_learning_rate = ddpg.critic_learning_rate = 1e-3;
     loop.batch_size = 100;
-  } else if (name == "ddpg-original") {  // Lillicrap et al. 2015, Section 7 (algorithms.md 4.2)
+  } else if (name == "ddpg-original") {  // Lillicrap et al. 2015, Section 7 (docs/reference/algorithms.md 4.2)
     ddpg.hidden = {400, 300};
     ddpg.action_layer = 1;
     ddpg.init = "ddpg";
@@ -49,11 +49,12 @@ int main(int argc, char** argv) {
     ch06::add_ddpg_settings(cli, ddpg);
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
+    rl::nn::set_backend(loop.backend);  // before the first product
     const auto default_path = rl::default_run_path("ddpg", loop.task, preset, run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
     ch06::check_loop_config(loop);
     const auto agent = ch06::make_ddpg(loop.task, ddpg, run.seed);
-    const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path);
+    const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path, 1, rl::nn::backend_json());
     ch06::train(loop, *agent, folder, run, "ddpg");
     fmt::print("wrote {}\n", folder.path().string());
     return 0;

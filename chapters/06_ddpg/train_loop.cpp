@@ -66,6 +66,7 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--checkpoint-freq", cfg.checkpoint_freq, "environment steps between checkpoints")->check(rl::at_least(1));
   cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
       ->check(rl::at_least(1));
+  cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
 }
 
 void check_loop_config(const LoopConfig& cfg) {

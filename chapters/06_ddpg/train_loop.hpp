@@ -11,7 +11,7 @@
 //       actor and of the target actor, on their own task copies and streams
 //     every checkpoint_freq steps: save everything needed to continue bit for bit (checkpoint)
 //
-// Outputs (shared/INTERFACES.md): episodes.csv, evaluations.csv, losses.csv, summary.json, and
+// Outputs (docs/interfaces.md): episodes.csv, evaluations.csv, losses.csv, summary.json, and
 // checkpoints/step_<N>/ (not committed). A run killed at any moment continues with --resume from
 // its latest checkpoint; its CSV files then equal an uninterrupted run's, byte for byte.
 #pragma once
@@ -24,6 +24,7 @@
 #include "06_ddpg/agent.hpp"
 #include "io/cli.hpp"
 #include "io/run_folder.hpp"
+#include "nn/backend.hpp"
 #include "rl/evaluation.hpp"
 
 namespace ch06 {
@@ -51,9 +52,10 @@ struct LoopConfig {
   bool store_eval = false;                 // evaluation transitions enter the replay buffer (errata 9; default: not)
   std::int64_t checkpoint_freq = 50000;    // environment steps between checkpoints
   int log_losses_every = 1000;             // gradient steps between rows of losses.csv
+  std::string backend = rl::nn::kDefaultBackend;  // the network layer's matrix library (nn/backend.hpp)
 };
 
-// Registers the loop's settings on the command line (flag names from shared/INTERFACES.md).
+// Registers the loop's settings on the command line (flag names from docs/interfaces.md).
 void add_loop_settings(rl::Cli& cli, LoopConfig& cfg);
 
 // What chapter 09 adds to the loop; chapters 06-07 leave these empty.

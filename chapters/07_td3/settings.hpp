@@ -17,7 +17,10 @@ inline void add_td3_settings(rl::Cli& cli, Td3Config& td3) {
 }
 
 // The td3-2018 settings: the TD3 paper's and the Conservative TD3 authors' (400-300, lr 1e-3,
-// batch 100), 10,000 uniform random steps, the first gradient step after 1,000.
+// batch 100), 10,000 uniform random steps, the first gradient step after 1,000. Its exploration
+// and smoothing noise, in [-1, 1] units, match the C-TD3 code, not the TD3 paper's: that code
+// (sfujim/TD3 bc98e62) adds them in action units, so on InvertedPendulum (max action 3) its noise
+// is 3x smaller.
 inline void apply_td3_2018(Td3Config& td3, ch06::LoopConfig& loop) {
   td3.base.hidden = {400, 300};
   td3.base.actor_learning_rate = td3.base.critic_learning_rate = 1e-3;

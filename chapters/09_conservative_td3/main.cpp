@@ -19,7 +19,7 @@ void apply_preset(const std::string& name, ch07::Td3Config& td3, ch06::LoopConfi
   loop.eval_episodes = 10;
   c.criterion.confidence = 0.9;
   c.swap_start = 10000;             // Appendix D: after the 10,000 random steps
-  if (name == "ctd3-iclr") {        // tesslerc/ConservativePolicyGradient 09172cb (algorithms.md 3.1)
+  if (name == "ctd3-iclr") {        // tesslerc/ConservativePolicyGradient 09172cb (docs/reference/algorithms.md 3.1)
     loop.eval_freq = 5000;
     c.criterion.confidence = 0.95;
     c.swap_start = 100000;
@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     cli.flag_setting("--swap-critic", cons.swap_critic, "also hard-copy the critics into their targets on a swap");
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
+    rl::nn::set_backend(loop.backend);  // before the first product
     if (range.size() != 2) throw rl::UsageError("--range: needs two numbers LO,HI");
     cons.criterion.range_low = range[0];
     cons.criterion.range_high = range[1];
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
     else
       agent = ch06::make_ddpg(loop.task, td3.base, run.seed);
     ch09::ConservativeRule rule(cons, *agent, run.seed);
-    const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path);
+    const rl::RunFolder folder = rl::RunFolder::open(cli, run, default_path, 1, rl::nn::backend_json());
     ch06::train(loop, *agent, folder, run, algo, rule.hooks());
     fmt::print("wrote {} ({} swaps, {} escapes)\n", folder.path().string(), rule.swaps(), rule.escapes());
     return 0;

@@ -1,4 +1,4 @@
-// Errors that decide a program's exit code (shared/INTERFACES.md): UsageError is bad input (a flag,
+// Errors that decide a program's exit code (docs/interfaces.md): UsageError is bad input (a flag,
 // a value, a file) and exits 2 with one line naming what was wrong; anything else exits 1.
 #pragma once
 

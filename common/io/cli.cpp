@@ -229,8 +229,8 @@ std::string program_name(const char* argv0) {
 void tune_malloc() {
   // NOTE: glibc returns blocks above 128 KiB to the OS on free and maps them again on the next
   // malloc; on this kind of virtual machine every newly touched page costs about 14 us, so a
-  // 256x256 float buffer freed and re-allocated in a loop costs about 0.9 ms each time
-  // (shared/reference/ecosystem.md). Keep such blocks in the heap instead.
+  // 256x256 float buffer freed and re-allocated in a loop costs about 0.9 ms each time (measured
+  // when the project was set up; docs/reference/gemm.md, "Allocation"). Keep such blocks in the heap.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }

@@ -1,4 +1,4 @@
-// The command line every executable shares (shared/INTERFACES.md), built on CLI11.
+// The command line every executable shares (docs/interfaces.md), built on CLI11.
 //
 //   rl::Cli cli("ch01_value_iteration", "Value Iteration (Algorithm 1) on a tabular MDP");
 //   cli.setting("--gamma", cfg.gamma, "discount factor")->check(rl::in_range(0, 1, rl::kOpen));

@@ -1,4 +1,4 @@
-// A long-format CSV table (shared/INTERFACES.md): a header row, then one row per event. Rows are
+// A long-format CSV table (docs/interfaces.md): a header row, then one row per event. Rows are
 // kept in memory and the whole file is written atomically by save(), so a file on disk is always
 // complete. Doubles are written with the shortest text that reads back to the same bits.
 #pragma once

@@ -40,7 +40,7 @@ bool RunFolder::finished_already(const RunOptions& run, const std::filesystem::p
 }
 
 RunFolder RunFolder::open(const Cli& cli, const RunOptions& run, const std::filesystem::path& default_path,
-                          int threads) {
+                          int threads, const nlohmann::json& extra) {
   namespace fs = std::filesystem;
   (void)preflight(run, default_path);
   const fs::path path = run.out.empty() ? default_path : run.out;
@@ -58,6 +58,7 @@ RunFolder RunFolder::open(const Cli& cli, const RunOptions& run, const std::file
       {"build", build_info()},
       {"machine", machine_info()},
   };
+  for (const auto& [key, value] : extra.items()) config[key] = value;
   folder.save("config.json", config);
   return folder;
 }

@@ -1,4 +1,4 @@
-// One run's folder (shared/INTERFACES.md): config.toml (reproduces the run via --config),
+// One run's folder (docs/interfaces.md): config.toml (reproduces the run via --config),
 // config.json (every setting, build and machine), the CSV files, summary.json. Every file is
 // written atomically. A folder that already holds a run is refused unless --resume is given.
 #pragma once
@@ -22,9 +22,10 @@ class RunFolder {
  public:
   // Opens the folder of --out (or `default_path` when --out is empty). Without --resume, a folder
   // that exists and is not empty is refused with a UsageError; with --resume it is reopened.
-  // Writes config.toml and config.json for a new run. `threads` is recorded in config.json.
+  // Writes config.toml and config.json for a new run. `threads` is recorded in config.json, and
+  // so is every key of `extra` (e.g. rl::nn::backend_json(): the network layer's backend).
   static RunFolder open(const Cli& cli, const RunOptions& run, const std::filesystem::path& default_path,
-                        int threads = 1);
+                        int threads = 1, const nlohmann::json& extra = nlohmann::json::object());
   // The checks of open() without creating anything: call it before long work, so that a refused
   // folder is reported at once; open() the folder when there is something to write. Returns true
   // when --resume names a run that is already complete (it has summary.json): the caller should

@@ -1,6 +1,8 @@
 // Linear: initialisation and forward (the backward passes are exercise 3.1, in solutions/03_neural_networks/).
 #include "nn/linear.hpp"
 
+#include "nn/matmul.hpp"
+
 #include <stdexcept>
 
 namespace rl::nn {
@@ -16,7 +18,9 @@ void Linear::init_uniform(Rng& rng, float weight_bound, float bias_bound) {
 }
 
 MatrixMap Linear::forward_contiguous(const float* x, Eigen::Index rows, Eigen::Index cols, Eigen::Index outer_stride,
-                                     Eigen::Index inner_stride) {
+                                     Eigen::Index inner_stride, Activation fused) {
+  if (fused != Activation::kIdentity && fused != Activation::kRelu)
+    throw std::invalid_argument("Linear::forward: only ReLU can be fused into the product");
   if (rows != in_) throw std::invalid_argument("Linear::forward: input has the wrong number of rows");
   if (inner_stride != 1 || (cols > 1 && outer_stride != rows))
     throw std::invalid_argument("Linear::forward: input must be contiguous and column-major (not a row block or a "
@@ -24,8 +28,7 @@ MatrixMap Linear::forward_contiguous(const float* x, Eigen::Index rows, Eigen::I
   x_ = x;
   batch_ = cols;
   MatrixMap y = columns(y_, out_, batch_);
-  y.noalias() = W() * input();  // eq. (3.1)
-  y.colwise() += b();
+  linear_forward(W(), b(), input(), y, fused);  // eq. (3.1): y = W x + b, then `fused`
   return y;
 }
 

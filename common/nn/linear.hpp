@@ -3,11 +3,13 @@
 // checkpoints are single loops); the layer holds views into it and its own activation buffers.
 //
 //   y  = forward(x)              remembers x (a view: x must stay unchanged until backward)
+//   y  = forward(x, kRelu)       y = relu(W x + b) in one pass (fused on oneDNN; see nn/matmul.hpp)
 //   dx = backward(dy)            dW += dy x^T, db += dy 1, returns dx = W^T dy      (exercise 3.1)
 //   backward_params_only(dy)     the same without dx (the first layer needs none)
 //   dx = backward_input_only(dy) only dx = W^T dy: no weight gradients (the critic in the actor update)
 #pragma once
 
+#include "nn/activations.hpp"
 #include "nn/tensor.hpp"
 #include "random/rng.hpp"
 
@@ -37,14 +39,15 @@ class Linear {
   // backward call: a Matrix, a Map or leftCols of one (checked: contiguous, column-major), never an
   // expression or a temporary (refused at compile time: Eigen::Ref would copy those into a
   // temporary that is gone by the time backward reads it).
+  // `fused` (kIdentity or kRelu) is applied to the output as part of the product.
   template <class Derived>
-  MatrixMap forward(const Eigen::MatrixBase<Derived>& x) {
+  MatrixMap forward(const Eigen::MatrixBase<Derived>& x, Activation fused = Activation::kIdentity) {
     static_assert(static_cast<bool>(Derived::Flags & Eigen::DirectAccessBit),
                   "Linear::forward needs stored data (a Matrix or a Map), not an expression");
     return forward_contiguous(x.derived().data(), x.rows(), x.cols(), x.derived().outerStride(),
-                              x.derived().innerStride());
+                              x.derived().innerStride(), fused);
   }
-  MatrixMap forward(Matrix&& x) = delete;  // a temporary Matrix dies before backward reads it
+  MatrixMap forward(Matrix&& x, Activation fused = Activation::kIdentity) = delete;  // a temporary dies before backward
   MatrixMap backward(const ConstRef& dy) { return backward_impl<true, true>(dy); }               // (in x B)
   void backward_params_only(const ConstRef& dy) { backward_impl<true, false>(dy); }
   MatrixMap backward_input_only(const ConstRef& dy) { return backward_impl<false, true>(dy); }  // (in x B)
@@ -53,7 +56,7 @@ class Linear {
 
  private:
   MatrixMap forward_contiguous(const float* x, Eigen::Index rows, Eigen::Index cols, Eigen::Index outer_stride,
-                               Eigen::Index inner_stride);
+                               Eigen::Index inner_stride, Activation fused);
   // The three backward variants in one: weight gradients if kWeights, dx if kInput. Exercise 3.1.
   template <bool kWeights, bool kInput>
   MatrixMap backward_impl(const ConstRef& dy);

@@ -49,10 +49,10 @@ void Mlp::init_ddpg(Rng& rng, float final_bound) {
 }
 
 MatrixMap Mlp::forward_from_first(MatrixMap h) {
-  activation_forward(activation_after(0), h);
+  activation_forward(unfused_after(0), h);
   for (std::size_t i = 1; i < layers_.size(); ++i) {
-    reseat(h, layers_[i].forward(h));
-    activation_forward(activation_after(i), h);
+    reseat(h, layers_[i].forward(h, fused_after(i)));
+    activation_forward(unfused_after(i), h);
   }
   return h;
 }

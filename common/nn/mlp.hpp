@@ -48,7 +48,7 @@ class Mlp {
   // (out x B). x must be stored data that outlives backward (see Linear::forward).
   template <class Derived>
   MatrixMap forward(const Eigen::MatrixBase<Derived>& x) {
-    MatrixMap h = layers_[0].forward(x);
+    MatrixMap h = layers_[0].forward(x, fused_after(0));
     return forward_from_first(h);
   }
   MatrixMap forward(Matrix&& x) = delete;  // a temporary Matrix dies before backward reads it
@@ -66,6 +66,13 @@ class Mlp {
   template <bool kWeights, bool kInput>
   MatrixMap backward_impl(const ConstRef& dy);
   Activation activation_after(std::size_t i) const { return i + 1 < layers_.size() ? hidden_ : output_; }
+  // A ReLU runs inside the layer's product (Linear::forward); tanh runs after it.
+  Activation fused_after(std::size_t i) const {
+    return activation_after(i) == Activation::kRelu ? Activation::kRelu : Activation::kIdentity;
+  }
+  Activation unfused_after(std::size_t i) const {
+    return activation_after(i) == Activation::kRelu ? Activation::kIdentity : activation_after(i);
+  }
 
   std::vector<int> sizes_;
   Activation hidden_, output_;

@@ -15,6 +15,7 @@ using ConstMatrixMap = Eigen::Map<const Matrix>;
 using VectorMap = Eigen::Map<Vector>;
 using ConstVectorMap = Eigen::Map<const Vector>;
 using ConstRef = Eigen::Ref<const Matrix>;  // any contiguous float matrix: Matrix, Map, leftCols(n)
+using ConstVectorRef = Eigen::Ref<const Vector>;
 
 // A view of the first `cols` columns of `buffer`, growing the buffer (once) if it is too small.
 inline MatrixMap columns(Matrix& buffer, Eigen::Index rows, Eigen::Index cols) {

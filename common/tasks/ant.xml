@@ -1,4 +1,4 @@
-<!-- Ant (Gym's Ant-v2 physics), authored for this project from shared/reference/tasks.md 1.4.
+<!-- Ant (Gym's Ant-v2 physics), authored for this project from docs/reference/tasks.md 1.4.
      A torso sphere on a free joint and four two-link legs (hip about z, ankle about a diagonal),
      eight motors. Light: density 5 (total 0.911 kg). The leg bodies that v2 left unnamed are named
      *_foot here so every body has a name. Actuator order (hip_4 first) is v2's; the joint order

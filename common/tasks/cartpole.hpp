@@ -1,4 +1,4 @@
-// CartPole-v1, as gym defines it (classic_control/cartpole.py; shared/reference/tasks.md 4.3):
+// CartPole-v1, as gym defines it (classic_control/cartpole.py; docs/reference/tasks.md 4.3):
 // a pole on a cart, two actions (0: push left with 10 N, 1: push right), explicit Euler
 // integration with tau = 0.02 s, termination when |x| > 2.4 or |theta| > 12 degrees, reward 1 on
 // every step including the last, and a 500-step time limit that is truncation, not termination.

@@ -1,5 +1,5 @@
 <!-- HalfCheetah (Gym's HalfCheetah-v2 physics), authored for this project from
-     shared/reference/tasks.md 1.4. A planar cat with a torso, a head and two three-link legs;
+     docs/reference/tasks.md 1.4. A planar cat with a torso, a head and two three-link legs;
      six hinge motors with joint stiffness and damping. Radians and local coordinates; the masses
      are scaled so the total is 14 kg (settotalmass). Euler integration with a 0.01 s step. -->
 <mujoco model="half_cheetah">

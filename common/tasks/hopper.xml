@@ -1,4 +1,4 @@
-<!-- Hopper (Gym's Hopper-v2 physics), authored for this project from shared/reference/tasks.md 1.4.
+<!-- Hopper (Gym's Hopper-v2 physics), authored for this project from docs/reference/tasks.md 1.4.
      A planar one-legged robot: torso, thigh, leg and foot capsules, three hinge motors.
      Global coordinates, as the v2 model wrote them; the foot body's origin is (0.13, 0, 0), the
      value MuJoCo 1.50 read from the v2 file's "0.13/2 0 0.1" (body frames do not change the

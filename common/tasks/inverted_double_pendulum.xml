@@ -1,5 +1,5 @@
 <!-- InvertedDoublePendulum (Gym's InvertedDoublePendulum-v2 physics), authored for this project
-     from shared/reference/tasks.md 1.4. A cart with two hinged poles in series; one motor (gear
+     from docs/reference/tasks.md 1.4. A cart with two hinged poles in series; one motor (gear
      500) pushes the cart. The hinges are unlimited; only the slider has a limit (margin 0.01).
      No contacts. Gravity has a tiny x component (1e-5), as in v2. The site "tip" marks the top of
      the second pole; the reward reads its position. -->

@@ -1,5 +1,5 @@
 <!-- InvertedPendulum (Gym's InvertedPendulum-v2 physics), authored for this project from
-     shared/reference/tasks.md 1.4. A cart on a rail with a hinged pole; one motor pushes the cart.
+     docs/reference/tasks.md 1.4. A cart on a rail with a hinged pole; one motor pushes the cart.
      No contacts (contype 0). The pole's top is tilted by 0.001 m, so upright is slightly
      unbalanced, as in v2. NOTE: MuJoCo 2.2 refuses a ctrlrange without ctrllimited; we clamp the
      control to [-3, 3] as gym's later models do (under MuJoCo 1.50 v2 did not clamp, but its

@@ -8,7 +8,7 @@
 //   const rl::StepResult r = task->step(action);     // action: act_dim() numbers
 //   task->observation();                             // obs_dim() numbers, v2's order
 //
-// What v2 means here, exactly (shared/reference/tasks.md section 0):
+// What v2 means here, exactly (docs/reference/tasks.md section 0):
 // - reset = mj_resetData, then qpos = qpos0 + noise, qvel = noise, then mj_forward.
 // - step: ctrl = action (not clipped; MuJoCo clamps it to ctrlrange), then frame_skip mj_step calls.
 //   Positions read after mj_step (xpos, site_xpos) are those of the last substep's start, as in

@@ -1,4 +1,4 @@
-<!-- Walker2d (Gym's Walker2d-v2 physics), authored for this project from shared/reference/tasks.md 1.4.
+<!-- Walker2d (Gym's Walker2d-v2 physics), authored for this project from docs/reference/tasks.md 1.4.
      A planar biped: Hopper's torso and two identical legs that coincide in the plane, six hinge
      motors. Body geoms collide only with the floor (conaffinity 0). The feet differ only in
      friction: 0.9 on the right, 1.9 on the left (as in v2-v4; Gymnasium v5 uses 1.9 on both).

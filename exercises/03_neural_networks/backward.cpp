@@ -6,6 +6,7 @@
 #include "core/error.hpp"  // rl::exercise_not_implemented, used by the generated exercise stubs
 #include "nn/activations.hpp"
 #include "nn/linear.hpp"
+#include "nn/matmul.hpp"
 
 namespace rl::nn {
 

@@ -5,6 +5,7 @@
 #include "core/error.hpp"  // rl::exercise_not_implemented, used by the generated exercise stubs
 #include "nn/activations.hpp"
 #include "nn/linear.hpp"
+#include "nn/matmul.hpp"
 
 namespace rl::nn {
 
@@ -17,12 +18,13 @@ MatrixMap Linear::backward_impl(const ConstRef& dy) {
   // EXERCISE 3.1 BEGIN: the Linear layer's backward pass, eqs. (3.2)-(3.4)
   // HINT: with y = W x + b and dy = dL/dy (out x B): dW += dy x^T, db += dy summed over the batch, dx = W^T dy.
   // HINT: the weight gradients only if kWeights, dx only if kInput: `if constexpr (kWeights) { ... }`.
-  // HINT: accumulate (+=) into dW() and db(); write (=) into dx. Eigen: a.noalias() += b * c.transpose().
+  // HINT: the products go through nn::matmul (nn/matmul.hpp): matmul(A, Op::kN, B, Op::kT, C, Accumulate::kYes)
+  // HINT: is C += A B^T. Accumulate (+=) into dW() and db(); write (=) into dx. db: Eigen's dy.rowwise().sum().
   if constexpr (kWeights) {
-    dW().noalias() += dy * x.transpose();  // eq. (3.3)
-    db() += dy.rowwise().sum();            // eq. (3.4)
+    matmul(dy, Op::kN, x, Op::kT, dW(), Accumulate::kYes);  // eq. (3.3): dW += dy x^T
+    db() += dy.rowwise().sum();                             // eq. (3.4)
   }
-  if constexpr (kInput) dx.noalias() = W().transpose() * dy;  // eq. (3.2)
+  if constexpr (kInput) matmul(W(), Op::kT, dy, Op::kN, dx);  // eq. (3.2): dx = W^T dy
   // EXERCISE 3.1 END
   return dx;
 }

@@ -1,5 +1,5 @@
 // Chapter 05's exercises: Hopper's reward (5.1) and termination (5.2), against values worked out
-// by hand from gym v0.21 hopper.py (shared/reference/tasks.md 1.3), and inside the real task.
+// by hand from gym v0.21 hopper.py (docs/reference/tasks.md 1.3), and inside the real task.
 #include <doctest/doctest.h>
 
 #include <cmath>

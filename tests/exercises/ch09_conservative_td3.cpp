@@ -1,5 +1,5 @@
 // Chapter 09's exercises: 9.1 Welch's one-sided t-test (against the reference values of
-// shared/reference/algorithms.md 5.1, computed there with scipy 1.10), and 9.2 the conservative
+// docs/reference/algorithms.md 5.1, computed there with scipy 1.10), and 9.2 the conservative
 // update (swap, keep or escape), checked bit for bit.
 #include <doctest/doctest.h>
 

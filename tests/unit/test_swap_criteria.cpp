@@ -1,6 +1,6 @@
 // Every swap criterion on constructed samples: a clear win, a clear loss, a tie, zero variance on
 // one or both sides, and samples too small; the Bernstein width against the worked example of
-// shared/reference/algorithms.md 5.2; bootstrap determinism.
+// docs/reference/algorithms.md 5.2; bootstrap determinism.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The MuJoCo task layer against shared/reference/tasks.md: sizes, masses, observation layout,
+// The MuJoCo task layer against docs/reference/tasks.md: sizes, masses, observation layout,
 // termination thresholds, truncation, the Ant contact forces, determinism, state save/restore,
 // bad actions, bad models, and the batched evaluator.
 #include <doctest/doctest.h>
@@ -59,8 +59,8 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 TEST_SUITE("tasks") {
-  // Sizes, bounds, timing and masses: shared/reference/tasks.md 1.1 and 1.4 (masses measured there
-  // with MuJoCo 2.2.2 on the Gym v0.21 models).
+  // Sizes, bounds, timing and masses: docs/reference/tasks.md 1.1 and 1.4 (the masses MuJoCo 2.2.2
+  // compiles from the Gym v0.21 models' geometry).
   TEST_CASE("sizes, time steps and masses match the v2 models") {
     struct Expected {
       const char* name;
@@ -109,7 +109,7 @@ TEST_SUITE("tasks") {
   }
 
   TEST_CASE("inertias of the Hopper and the HalfCheetah torso match the reference") {
-    // shared/reference/tasks.md 1.4, "checked inertias".
+    // docs/reference/tasks.md 1.4 (Hopper and HalfCheetah, "compiled" inertias).
     auto hopper = rl::make_task("Hopper");
     const mjModel* m = hopper->model();
     const int foot = mj_name2id(m, mjOBJ_BODY, "foot");
@@ -289,7 +289,7 @@ TEST_SUITE("tasks") {
   }
 
   TEST_CASE("Ant's contact forces: mj_rnePostConstraint by default, zeros as an option") {
-    // shared/reference/tasks.md 1.4 (Ant): from qpos0 with ctrl = 0, after 200 mj_step calls
+    // docs/reference/tasks.md 1.4 (Ant): from qpos0 with ctrl = 0, after 200 mj_step calls
     // (40 steps of frame skip 5) z = 0.549 and sum(cfrc_ext^2) = 33.6, measured with MuJoCo 2.2.2.
     auto ant = reset_task("Ant");
     for (int t = 0; t < 40; ++t) zero_step(*ant);
@@ -313,7 +313,7 @@ TEST_SUITE("tasks") {
   }
 
   TEST_CASE("Ant at rest: each lower leg carries a quarter of the weight") {
-    // shared/reference/tasks.md section 0: for Ant at rest only the 4 ankle bodies have nonzero
+    // docs/reference/tasks.md section 0: for Ant at rest only the 4 ankle bodies have nonzero
     // cfrc_ext rows, and their force z is the total weight 8.9357 N / 4 = 2.2338 N.
     auto ant = reset_task("Ant");
     for (int t = 0; t < 40; ++t) zero_step(*ant);
