@@ -80,7 +80,7 @@ TEST_CASE("nn: on oneDNN, a steady-state TD3 step allocates only oneDNN's small 
   // per product, which glibc serves from its per-thread cache. This test pins that down: the same
   // count in every window of steps (nothing grows) and no block large enough to touch new pages.
   rl::nn::set_backend(rl::nn::Backend::kOnednn);
-  rl::bench::Td3Step step(17, 6, 256, 256, 1);
+  rl::bench::Td3Step step(17, 6, {256, 256}, 256, 1);
   for (int i = 0; i < 4; ++i) step.run();  // buffers reach their size, oneDNN builds its primitives
   const auto [first, largest] = allocations(step, 10);
   const auto [second, largest2] = allocations(step, 10);
@@ -93,7 +93,7 @@ TEST_CASE("nn: on oneDNN, a steady-state TD3 step allocates only oneDNN's small 
 TEST_CASE("nn: a steady-state TD3 training step makes no heap allocation") {
   // The very step bench_td3_update times (tools/bench/td3_step.cpp), HalfCheetah sizes, including
   // the actor update and the Polyak updates of every second step.
-  rl::bench::Td3Step step(17, 6, 256, 256, 1);
+  rl::bench::Td3Step step(17, 6, {256, 256}, 256, 1);
 
   // The counter itself works: a vector's allocation is seen.
   g_allocations = 0;

@@ -1,7 +1,9 @@
-// bench_td3_update: times one full TD3 training step with the network layer of common/nn, next to
-// this machine's GEMM rate for the step's own matrix shapes (Eigen, and OpenBLAS if linked) and
-// the same step in PyTorch (Debian's python3-torch), all measured in one run.
-//   bench_td3_update [--seconds S] [--json | --breakdown] [--no-torch] [--task Hopper|HalfCheetah|both]
+// bench_td3_update: times one full TD3 training step with the network layer of common/nn, on each
+// of its backends (Eigen, oneDNN), next to this machine's GEMM rate for the step's own matrix
+// shapes (Eigen, OpenBLAS, oneDNN) and the same step in PyTorch (Debian's python3-torch), all
+// measured in one run.
+//   bench_td3_update [--seconds S] [--json | --breakdown] [--no-torch] [--backend eigen|onednn|both]
+//                    [--task Hopper|HalfCheetah|td3-2018|both|all]
 // See tools/bench/README.md for what it measures and what we tried.
 #include <cblas.h>
 #if defined(__AVX512F__)
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -23,6 +26,7 @@
 #include "io/build_info.hpp"
 #include "io/cli.hpp"
 #include "io/process.hpp"
+#include "nn/backend.hpp"
 #include "nn/params.hpp"
 #include "gemm_step.hpp"
 #include "td3_step.hpp"
@@ -119,6 +123,14 @@ double fma_peak_gflops() {
 
 nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
+// A network shape the benchmark times: a task's dimensions, the hidden layers, the batch.
+struct Shape {
+  std::string name;
+  int obs, act;
+  std::vector<int> hidden;
+  int batch;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,20 +138,32 @@ int main(int argc, char** argv) {
     rl::Cli cli("bench_td3_update", "Time one TD3 training step against this machine's GEMM rate and PyTorch");
     double seconds = 5;
     bool json = false, no_torch = false, breakdown = false;
-    std::string shape = "both";
+    std::string shape = "all", backend_choice = "both";
     cli.app().add_option("--seconds", seconds, "measuring time per column and shape")->check(rl::in_range(0.1, 600))
         ->capture_default_str();
     cli.app().add_flag("--json", json, "one JSON object per shape per line");
     cli.app().add_flag("--no-torch", no_torch, "skip the PyTorch columns");
     cli.app().add_flag("--breakdown", breakdown, "also time each part of the step (microseconds per call)")
         ->excludes("--json");
-    cli.app().add_option("--task", shape, "which task's sizes")->check(rl::one_of({"Hopper", "HalfCheetah", "both"}))
+    cli.app()
+        .add_option("--task", shape,
+                    "which shapes: Hopper, HalfCheetah (256-256, batch 256), td3-2018 (Hopper's dimensions, 400-300, "
+                    "batch 100), both (the first two) or all")
+        ->check(rl::one_of({"Hopper", "HalfCheetah", "td3-2018", "both", "all"}))
+        ->capture_default_str();
+    cli.app().add_option("--backend", backend_choice, "the network layer's backend: eigen, onednn or both")
+        ->check(rl::one_of({"eigen", "onednn", "both"}))
         ->capture_default_str();
     cli.parse(argc, argv);
 
-    std::vector<std::pair<std::string, std::pair<int, int>>> shapes;
-    if (shape != "HalfCheetah") shapes.push_back({"Hopper", {11, 3}});
-    if (shape != "Hopper") shapes.push_back({"HalfCheetah", {17, 6}});
+    std::vector<Shape> shapes;
+    const bool all = shape == "all", both = shape == "both";
+    if (all || both || shape == "Hopper") shapes.push_back({"Hopper", 11, 3, {256, 256}, 256});
+    if (all || both || shape == "HalfCheetah") shapes.push_back({"HalfCheetah", 17, 6, {256, 256}, 256});
+    if (all || shape == "td3-2018") shapes.push_back({"td3-2018", 11, 3, {400, 300}, 100});
+    std::vector<rl::nn::Backend> backends;
+    if (backend_choice != "onednn") backends.push_back(rl::nn::Backend::kEigen);
+    if (backend_choice != "eigen") backends.push_back(rl::nn::Backend::kOnednn);
 
     // OpenBLAS (the GEMM column, and PyTorch's BLAS) must run on one thread like everything else:
     // Debian's libopenblas0-pthread otherwise uses every core.
@@ -166,59 +190,93 @@ int main(int argc, char** argv) {
 
     const double peak = fma_peak_gflops();
     if (!json) {
-      fmt::print("One TD3 training step (256-256 networks, batch 256, one thread; actor update every 2nd step)\n");
-      fmt::print("CPU: {}; FMA peak of one core: {:.1f} GFLOP/s\n", rl::cpu_model(), peak);
+      fmt::print("One TD3 training step (one thread; actor update every 2nd step)\n");
+      fmt::print("CPU: {}; FMA peak of one core: {:.1f} GFLOP/s; oneDNN {} ({})\n", rl::cpu_model(), peak,
+                 rl::nn::onednn_version(), rl::nn::onednn_isa());
       if (!torch_note.empty()) fmt::print("note: {}\n", torch_note);
-      fmt::print("{:<12} {:>8} {:>10} {:>8} {:>10} {:>9} {:>7} {:>7} {:>7} {:>7} {:>8} {:>8} {:>8}\n", "shape",
-                 "steps/s", "MFLOP/step", "GFLOP/s", "Eigen GEMM", "OpenBLAS", "of GEMM", "torch", "tuned", "1-thread",
-                 "x torch", "x tuned", "x 1-thr");
+      fmt::print("{:<12} {:<7} {:>8} {:>10} {:>8} {:>10} {:>9} {:>8} {:>7} {:>7} {:>7} {:>7} {:>8} {:>8} {:>8}\n",
+                 "shape", "backend", "steps/s", "MFLOP/step", "GFLOP/s", "Eigen GEMM", "OpenBLAS", "oneDNN", "of GEMM",
+                 "torch", "tuned", "1-thread", "x torch", "x tuned", "x 1-thr");
     }
-    for (const auto& [name, dims] : shapes) {
-      rl::bench::Td3Step step(dims.first, dims.second, 256, 256, 1);
-      rl::bench::GemmStep eigen_gemms(step.gemms(), false), blas_gemms(step.gemms(), true);
-      const auto rates = best_rates({[&] { step.run(); }, [&] { eigen_gemms.run(); }, [&] { blas_gemms.run(); }}, seconds);
-      const double steps_per_s = rates[0];
-      const double flops = step.flops_per_step();
-      const double gflops = steps_per_s * flops / 1e9;
-      const double gemm_eigen = rates[1] * flops / 1e9;
-      const double gemm_blas = rates[2] * flops / 1e9;
+    using Library = rl::bench::GemmStep::Library;
+    for (const Shape& sh : shapes) {
+      const std::string& name = sh.name;
+      // One step per backend and the three GEMM-only steps, timed in the same interleaved rounds.
+      std::vector<std::unique_ptr<rl::bench::Td3Step>> steps;
+      for (const auto b : backends) {
+        rl::nn::set_backend(b);
+        steps.push_back(std::make_unique<rl::bench::Td3Step>(sh.obs, sh.act, sh.hidden, sh.batch, 1));
+      }
+      const auto& gemm_list = steps.front()->gemms();
+      rl::bench::GemmStep eigen_gemms(gemm_list, Library::kEigen), blas_gemms(gemm_list, Library::kOpenblas),
+          dnn_gemms(gemm_list, Library::kOnednn);
+      std::vector<std::function<void()>> fns;
+      for (std::size_t i = 0; i < backends.size(); ++i)
+        fns.push_back([&, i] { rl::nn::set_backend(backends[i]); steps[i]->run(); });
+      fns.push_back([&] { eigen_gemms.run(); });
+      fns.push_back([&] { blas_gemms.run(); });
+      fns.push_back([&] { rl::nn::set_backend(rl::nn::Backend::kOnednn); dnn_gemms.run(); });
+      const auto rates = best_rates(fns, seconds);
+      const std::size_t g0 = backends.size();
+      const double flops = steps.front()->flops_per_step();
+      const double gemm_eigen = rates[g0] * flops / 1e9;
+      const double gemm_blas = rates[g0 + 1] * flops / 1e9;
+      const double gemm_dnn = rates[g0 + 2] * flops / 1e9;
       const std::optional<double> torch = torch_plain.count(name) ? std::optional(torch_plain[name]) : std::nullopt;
       const std::optional<double> tuned = torch_tuned.count(name) ? std::optional(torch_tuned[name]) : std::nullopt;
       const std::optional<double> one = torch_one.count(name) ? std::optional(torch_one[name]) : std::nullopt;
+      std::optional<double> best_torch;
+      for (const auto& t : {torch, tuned, one})
+        if (t) best_torch = std::max(best_torch.value_or(0.0), *t);
+      for (std::size_t bi = 0; bi < backends.size(); ++bi) {
+      const bool is_dnn = backends[bi] == rl::nn::Backend::kOnednn;
+      const double steps_per_s = rates[bi];
+      const double gflops = steps_per_s * flops / 1e9;
+      const double own_gemm = is_dnn ? gemm_dnn : gemm_eigen;  // the ceiling of this backend's own products
       const std::optional<double> ratio = torch ? std::optional(steps_per_s / *torch) : std::nullopt;
       const std::optional<double> ratio_tuned = tuned ? std::optional(steps_per_s / *tuned) : std::nullopt;
       const std::optional<double> ratio_one = one ? std::optional(steps_per_s / *one) : std::nullopt;
+      const std::optional<double> ratio_best = best_torch ? std::optional(steps_per_s / *best_torch) : std::nullopt;
       if (json) {
         fmt::print("{}\n", nlohmann::json{{"shape", name},
+                                          {"backend", rl::nn::backend_name(backends[bi])},
                                           {"steps_per_s", steps_per_s},
                                           {"flops_per_step", flops},
                                           {"gflops", gflops},
                                           {"gemm_gflops", gemm_eigen},
                                           {"gemm_openblas_gflops", gemm_blas},
+                                          {"gemm_onednn_gflops", gemm_dnn},
                                           {"fma_peak_gflops", peak > 0 ? nlohmann::json(peak) : nlohmann::json(nullptr)},
-                                          {"fraction_of_gemm", gflops / gemm_eigen},
+                                          {"fraction_of_gemm", gflops / own_gemm},
                                           {"torch_steps_per_s", or_null(torch)},
                                           {"ratio_vs_torch", or_null(ratio)},
                                           {"torch_tuned_steps_per_s", or_null(tuned)},
                                           {"ratio_vs_torch_tuned", or_null(ratio_tuned)},
                                           {"torch_one_thread_steps_per_s", or_null(one)},
-                                          {"ratio_vs_torch_one_thread", or_null(ratio_one)}}
+                                          {"ratio_vs_torch_one_thread", or_null(ratio_one)},
+                                          {"ratio_vs_best_torch", or_null(ratio_best)}}
                                           .dump());
       } else {
         auto cell = [](const std::optional<double>& v, const char* f) { return v ? fmt::format(fmt::runtime(f), *v) : "-"; };
-        fmt::print("{:<12} {:>8.1f} {:>10.1f} {:>8.1f} {:>10.1f} {:>9.1f} {:>6.0f}% {:>7} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
-                   name, steps_per_s, flops / 1e6, gflops, gemm_eigen, gemm_blas, 100 * gflops / gemm_eigen,
-                   cell(torch, "{:.1f}"), cell(tuned, "{:.1f}"), cell(one, "{:.1f}"), cell(ratio, "{:.2f}x"),
-                   cell(ratio_tuned, "{:.2f}x"), cell(ratio_one, "{:.2f}x"));
+        fmt::print(
+            "{:<12} {:<7} {:>8.1f} {:>10.1f} {:>8.1f} {:>10.1f} {:>9.1f} {:>8.1f} {:>6.0f}% {:>7} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
+            name, rl::nn::backend_name(backends[bi]), steps_per_s, flops / 1e6, gflops, gemm_eigen, gemm_blas, gemm_dnn,
+            100 * gflops / own_gemm, cell(torch, "{:.1f}"), cell(tuned, "{:.1f}"), cell(one, "{:.1f}"),
+            cell(ratio, "{:.2f}x"), cell(ratio_tuned, "{:.2f}x"), cell(ratio_one, "{:.2f}x"));
+      }
       }
     }
+    rl::nn::set_backend(rl::nn::Backend::kEigen);
     if (breakdown) {
       // Where a step's time goes: each part alone, best of interleaved rounds, microseconds per call.
-      for (const auto& [name, dims] : shapes) {
-        const int obs = dims.first, act = dims.second, batch = 256;
+      for (const auto b : backends)
+      for (const Shape& sh : shapes) {
+        rl::nn::set_backend(b);
+        const std::string& name = sh.name;
+        const int obs = sh.obs, act = sh.act, batch = sh.batch, h1 = sh.hidden.at(0), h2 = sh.hidden.at(1);
         rl::Rng rng(7);
-        rl::nn::Mlp actor({obs, 256, 256, act}, rl::nn::Activation::kRelu, rl::nn::Activation::kTanh);
-        rl::nn::Mlp critic({obs + act, 256, 256, 1}), target(critic);
+        rl::nn::Mlp actor({obs, h1, h2, act}, rl::nn::Activation::kRelu, rl::nn::Activation::kTanh);
+        rl::nn::Mlp critic({obs + act, h1, h2, 1}), target(critic);
         actor.init_pytorch(rng);
         critic.init_pytorch(rng);
         rl::nn::Adam adam(critic.parameters().size(), {});
@@ -233,7 +291,7 @@ int main(int argc, char** argv) {
             {"actor forward + backward", [&] { actor.forward(s); actor.zero_grad(); actor.backward(da); }},
             {"Adam step (one critic)", [&] { adam.step(critic.parameters(), critic.gradients()); }},
             {"Polyak update (one critic)", [&] { rl::nn::polyak_update(target, critic, 0.005f); }},
-            {"smoothing noise (act x 256 normals)",
+            {"smoothing noise (act x batch normals)",
              [&] {
                for (Eigen::Index i = 0; i < noise.size(); ++i) noise(i) = static_cast<float>(rng.normal());
              }},
@@ -241,7 +299,8 @@ int main(int argc, char** argv) {
         std::vector<std::function<void()>> fns;
         for (const auto& p : parts) fns.push_back(p.second);
         const auto rates = best_rates(fns, seconds);
-        fmt::print("\n{} (obs {}, act {}): time per call\n", name, obs, act);
+        fmt::print("\n{} (obs {}, act {}, {}-{}, batch {}) on {}: time per call\n", name, obs, act, h1, h2, batch,
+                   rl::nn::backend_name(b));
         for (std::size_t i = 0; i < parts.size(); ++i) fmt::print("  {:<40} {:>8.1f} us\n", parts[i].first, 1e6 / rates[i]);
       }
     }

@@ -1,5 +1,6 @@
 // The GEMM-only step of bench_td3_update: the TD3 step's matrix products without the rest, with
-// Eigen or with OpenBLAS, so the benchmark can measure the ceiling for the step's own shapes.
+// Eigen, OpenBLAS or oneDNN (through nn::matmul), so the benchmark can measure the ceiling for the
+// step's own shapes on each library.
 #pragma once
 
 #include <vector>
@@ -12,7 +13,8 @@ namespace rl::bench {
 // `policy_frequency`-th call): the time a step would take if it were all matrix multiply.
 class GemmStep {
  public:
-  GemmStep(const std::vector<Gemm>& gemms, bool openblas);
+  enum class Library { kEigen, kOpenblas, kOnednn };
+  GemmStep(const std::vector<Gemm>& gemms, Library library);
   void run();
 
  private:
@@ -21,7 +23,7 @@ class GemmStep {
     nn::Matrix a, b, c;
   };
   std::vector<Product> products_;
-  bool openblas_;
+  Library library_;
   long it_ = 0;
 };
 

@@ -23,16 +23,16 @@ void backward_gemms(std::vector<Gemm>& g, const std::vector<int>& sizes, long ba
 }  // namespace
 
 namespace {
-ch07::Td3Config config(int hidden) {
+ch07::Td3Config config(std::vector<int> hidden) {
   ch07::Td3Config c;  // sfujim/TD3's defaults: lr 3e-4, gamma 0.99, tau 0.005, noise 0.2 / 0.5, d = 2
-  c.base.hidden = {hidden, hidden};
+  c.base.hidden = std::move(hidden);
   c.policy_frequency = kPolicyFrequency;
   return c;
 }
 }  // namespace
 
-Td3Step::Td3Step(int obs, int act, int hidden, int batch, std::uint64_t seed)
-    : rng_(Rng::stream(seed, "bench")), agent_(obs, act, config(hidden), rng_, Rng::stream(seed, "bench/noise")) {
+Td3Step::Td3Step(int obs, int act, std::vector<int> hidden, int batch, std::uint64_t seed)
+    : rng_(Rng::stream(seed, "bench")), agent_(obs, act, config(std::move(hidden)), rng_, Rng::stream(seed, "bench/noise")) {
   batch_.obs = nn::uniform_matrix(obs, batch, rng_, -1, 1);
   batch_.actions = nn::uniform_matrix(act, batch, rng_, -1, 1);
   batch_.rewards = nn::uniform_matrix(1, batch, rng_, -1, 1);

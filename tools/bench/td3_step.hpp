@@ -22,7 +22,8 @@ struct Gemm {
 
 class Td3Step {
  public:
-  Td3Step(int obs, int act, int hidden, int batch, std::uint64_t seed);
+  // hidden: the sizes of both networks' hidden layers, e.g. {256, 256} (TD3) or {400, 300} (td3-2018).
+  Td3Step(int obs, int act, std::vector<int> hidden, int batch, std::uint64_t seed);
   void run();                                   // one training step
   double flops_per_step() const;                // the products' FLOPs, averaged over the actor schedule
   const std::vector<Gemm>& gemms() const { return gemms_; }

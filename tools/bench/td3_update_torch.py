@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""The PyTorch peer of bench_td3_update: the same TD3 training step (sfujim/TD3's train(), 256-256,
-batch 256), timed on one thread. Run by bench_td3_update, which sets the environment for the
+"""The PyTorch peer of bench_td3_update: the same TD3 training step (sfujim/TD3's train(); 256-256 at
+batch 256 for Hopper and HalfCheetah, 400-300 at batch 100 with Hopper's dimensions for td3-2018),
+timed on one thread. Run by bench_td3_update, which sets the environment for the
 "as a user runs it" and "tuned" columns. Prints one JSON object per shape per line."""
 import json
 import sys
@@ -15,19 +16,19 @@ torch.manual_seed(0)
 
 
 class Actor(nn.Module):
-    def __init__(self, obs, act):
+    def __init__(self, obs, act, h1, h2):
         super().__init__()
-        self.l1, self.l2, self.l3 = nn.Linear(obs, 256), nn.Linear(256, 256), nn.Linear(256, act)
+        self.l1, self.l2, self.l3 = nn.Linear(obs, h1), nn.Linear(h1, h2), nn.Linear(h2, act)
 
     def forward(self, s):
         return torch.tanh(self.l3(F.relu(self.l2(F.relu(self.l1(s))))))
 
 
 class Critic(nn.Module):
-    def __init__(self, obs, act):
+    def __init__(self, obs, act, h1, h2):
         super().__init__()
-        self.l1, self.l2, self.l3 = nn.Linear(obs + act, 256), nn.Linear(256, 256), nn.Linear(256, 1)
-        self.l4, self.l5, self.l6 = nn.Linear(obs + act, 256), nn.Linear(256, 256), nn.Linear(256, 1)
+        self.l1, self.l2, self.l3 = nn.Linear(obs + act, h1), nn.Linear(h1, h2), nn.Linear(h2, 1)
+        self.l4, self.l5, self.l6 = nn.Linear(obs + act, h1), nn.Linear(h1, h2), nn.Linear(h2, 1)
 
     def forward(self, s, a):
         sa = torch.cat([s, a], 1)
@@ -40,10 +41,10 @@ class Critic(nn.Module):
         return self.l3(F.relu(self.l2(F.relu(self.l1(sa)))))
 
 
-def bench(name, obs, act, seconds):
+def bench(name, obs, act, seconds, h1=256, h2=256, batch=256):
     import copy
-    batch, gamma, tau, policy_noise, noise_clip = 256, 0.99, 0.005, 0.2, 0.5
-    actor, critic = Actor(obs, act), Critic(obs, act)
+    gamma, tau, policy_noise, noise_clip = 0.99, 0.005, 0.2, 0.5
+    actor, critic = Actor(obs, act, h1, h2), Critic(obs, act, h1, h2)
     actor_t, critic_t = copy.deepcopy(actor), copy.deepcopy(critic)
     actor_opt = torch.optim.Adam(actor.parameters(), lr=3e-4)
     critic_opt = torch.optim.Adam(critic.parameters(), lr=3e-4)
@@ -91,3 +92,4 @@ if __name__ == "__main__":
     seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 5.0
     bench("Hopper", 11, 3, seconds)
     bench("HalfCheetah", 17, 6, seconds)
+    bench("td3-2018", 11, 3, seconds, 400, 300, 100)
