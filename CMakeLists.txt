@@ -14,6 +14,13 @@ endif()
 option(RL_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(RL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RL_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+# Portable: the same bits on every x86-64 machine of one instruction-set level, whatever its model
+# and caches (README.md, "Same bits on another machine"). x86-64-v4 (AVX-512) or x86-64-v3 (AVX2
+# and FMA); empty for none. Overrides RL_NATIVE.
+set(RL_PORTABLE "" CACHE STRING "Compile for one ISA level (x86-64-v4 or x86-64-v3), fix Eigen's blocking, hold oneDNN to it")
+if(RL_PORTABLE AND NOT RL_PORTABLE MATCHES "^x86-64-v[34]$")
+  message(FATAL_ERROR "RL_PORTABLE is '${RL_PORTABLE}'; allowed: x86-64-v4, x86-64-v3, or empty")
+endif()
 
 # Every executable lands in one bin/ folder of the build (docs/interfaces.md).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

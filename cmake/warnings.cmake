@@ -9,7 +9,13 @@ target_compile_options(rl_warnings INTERFACE -Wno-maybe-uninitialized)
 if(RL_WERROR)
   target_compile_options(rl_warnings INTERFACE -Werror)
 endif()
-if(RL_NATIVE)
+if(RL_PORTABLE)
+  # One instruction set for every machine; no contraction of a * b + c into an FMA by the compiler
+  # (where it contracts depends on the optimiser, so it is kept out of every build of this kind).
+  # RL_PORTABLE also fixes Eigen's cache blocking (rl::run_main) and oneDNN's ISA (nn/backend.cpp).
+  target_compile_options(rl_warnings INTERFACE -march=${RL_PORTABLE} -mtune=generic -ffp-contract=off)
+  target_compile_definitions(rl_warnings INTERFACE RL_PORTABLE="${RL_PORTABLE}")
+elseif(RL_NATIVE)
   target_compile_options(rl_warnings INTERFACE -march=native)
 endif()
 if(RL_SANITIZE)

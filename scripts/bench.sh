@@ -5,13 +5,20 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-8}
-cmake --preset release > /dev/null
-cmake --build --preset release --target bench_td3_update > /dev/null
+preset=${PRESET:-release}
+case "$preset" in
+  release) suffix="" ;;
+  portable | portable-avx2) suffix="_$preset" ;;
+  *) echo "scripts/bench.sh: PRESET is '$preset'; allowed: release, portable, portable-avx2" >&2; exit 2 ;;
+esac
+cmake --preset "$preset" > /dev/null
+cmake --build --preset "$preset" --target bench_td3_update > /dev/null
+bin=build/$preset/bin
 out=tools/bench/results
 mkdir -p "$out"
 {
-  echo "# bash scripts/bench.sh $seconds   ($(date -u +%Y-%m-%d), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), git $(git describe --always --dirty))"
-  build/release/bin/bench_td3_update --seconds "$seconds" --breakdown
-} > "$out/table.txt.tmp" && mv "$out/table.txt.tmp" "$out/table.txt"
-build/release/bin/bench_td3_update --seconds "$seconds" --json > "$out/latest.jsonl.tmp" && mv "$out/latest.jsonl.tmp" "$out/latest.jsonl"
-cat "$out/table.txt" "$out/latest.jsonl"
+  echo "# PRESET=$preset bash scripts/bench.sh $seconds   ($(date -u +%Y-%m-%d), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), git $(git describe --always --dirty))"
+  "$bin/bench_td3_update" --seconds "$seconds" --breakdown
+} > "$out/table$suffix.txt.tmp" && mv "$out/table$suffix.txt.tmp" "$out/table$suffix.txt"
+"$bin/bench_td3_update" --seconds "$seconds" --json > "$out/latest$suffix.jsonl.tmp" && mv "$out/latest$suffix.jsonl.tmp" "$out/latest$suffix.jsonl"
+cat "$out/table$suffix.txt" "$out/latest$suffix.jsonl"

@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # The README's test command (and the only thing .ci/run runs): installs what is missing, builds
 # with warnings as errors, runs every test not labelled slow, then builds with AddressSanitizer and
-# UndefinedBehaviorSanitizer and runs the unit and exercise tests again under them.
+# UndefinedBehaviorSanitizer and runs the unit and exercise tests again under them. The first build
+# is the portable one for x86-64-v4 (AVX-512), which made the golden test's bytes; on a CPU without
+# AVX-512 it is built for x86-64-v3 instead, and the golden test says why it skips.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup
-cmake --preset ci
+level=x86-64-v4
+for flag in avx512f avx512bw avx512cd avx512dq avx512vl; do
+  grep -qw "$flag" /proc/cpuinfo || level=x86-64-v3
+done
+cmake --preset ci -DRL_PORTABLE="$level"
 cmake --build --preset ci
 ctest --preset ci
 cmake --preset ci-debug

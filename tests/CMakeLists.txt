@@ -79,3 +79,4 @@ add_test(NAME check_references_catches_problems COMMAND ${CMAKE_COMMAND} -DCHECK
 set_tests_properties(repository_references_resolve check_references_catches_problems PROPERTIES LABELS "unit")
 
 add_subdirectory(smoke)
+add_subdirectory(golden)

@@ -36,6 +36,13 @@ nlohmann::json build_info() {
       {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
                                     NLOHMANN_JSON_VERSION_PATCH)},
       {"boost", BOOST_LIB_VERSION},
+      // The instruction set the code was compiled for: "x86-64-v4" or "x86-64-v3" for a portable
+      // build (the same bits on every such machine), "native" for -march=native (this CPU model only).
+#if defined(RL_PORTABLE)
+      {"isa", RL_PORTABLE},
+#else
+      {"isa", "native"},
+#endif
   };
 }
 

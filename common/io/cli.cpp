@@ -1,6 +1,8 @@
 // Cli: CLI11 with one-line errors, exact config.toml output, snake_case config files, --resume.
 #include "io/cli.hpp"
 
+#include <Eigen/Core>
+
 #include <malloc.h>
 
 #include <algorithm>
@@ -235,8 +237,18 @@ void tune_malloc() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
+void fix_blocking() {
+#if defined(RL_PORTABLE)
+  // Eigen sizes its product blocks from the caches it reads off the CPU, and the blocking decides
+  // the order of each sum: on another CPU model, other bits. A portable build gives every machine
+  // the same sizes (32 KiB L1, 1 MiB L2 per core, 32 MiB L3: those of the development machines).
+  Eigen::setCpuCacheSizes(32 << 10, 1 << 20, 32 << 20);
+#endif
+}
+
 int run_main(const std::string& program, const std::function<int()>& body) {
   tune_malloc();
+  fix_blocking();
   try {
     return body();
   } catch (const Exit& e) {

@@ -3,6 +3,8 @@
 
 #include <dnnl.h>
 
+#include <stdexcept>
+
 #include "core/error.hpp"
 
 namespace rl::nn {
@@ -34,7 +36,21 @@ std::string onednn_version() {
   return std::to_string(v->major) + "." + std::to_string(v->minor) + "." + std::to_string(v->patch);
 }
 
+void hold_onednn_isa() {
+#if defined(RL_PORTABLE)
+  static const bool held = [] {
+    // x86-64-v4: AVX-512 (avx512_core, not the later extensions some CPUs add); x86-64-v3: AVX2.
+    const bool v4 = std::string_view(RL_PORTABLE) == "x86-64-v4";
+    if (dnnl_set_max_cpu_isa(v4 ? dnnl_cpu_isa_avx512_core : dnnl_cpu_isa_avx2) != dnnl_success)
+      throw std::runtime_error("oneDNN: cannot hold its kernels to one ISA (it was queried before)");
+    return true;
+  }();
+  (void)held;
+#endif
+}
+
 std::string onednn_isa() {
+  hold_onednn_isa();
   switch (dnnl_get_effective_cpu_isa()) {
     case dnnl_cpu_isa_sse41: return "sse41";
     case dnnl_cpu_isa_avx: return "avx";

@@ -135,6 +135,7 @@ Onednn& onednn() {
   // runtime would otherwise start a thread per core inside every product.)
   static Onednn* instance = [] {
     omp_set_num_threads(1);
+    hold_onednn_isa();  // a portable build: AVX2 kernels on every machine (nn/backend.hpp)
     return new Onednn();  // never destroyed: products may run from static destructors' callers
   }();
   return *instance;

@@ -25,8 +25,16 @@ if(MODE STREQUAL "crash")
   endif()
 else()
   set(kills 0)
-  set(limit 0.6)
-  execute_process(COMMAND timeout -s KILL ${limit} ${BIN} ${ARGS} --out ${OUT} --quiet RESULT_VARIABLE rc OUTPUT_QUIET)
+  # The first kill must land before the run ends: on an idle, fast machine a run can finish in
+  # 0.6 s, so the first try's limit halves until it is cut short (down to 75 ms).
+  foreach(first_ms 600 300 150 75)
+    file(REMOVE_RECURSE ${OUT})
+    execute_process(COMMAND timeout -s KILL ${first_ms}e-3 ${BIN} ${ARGS} --out ${OUT} --quiet RESULT_VARIABLE rc
+                    OUTPUT_QUIET)
+    if(NOT EXISTS ${OUT}/summary.json)
+      break()
+    endif()
+  endforeach()
   while(NOT EXISTS ${OUT}/summary.json)
     math(EXPR kills "${kills} + 1")
     if(kills GREATER 30)
