@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs bench_td3_update (release build) and writes its table, its breakdown and its JSON lines to
-# tools/bench/results/ (the numbers tools/bench/README.md quotes). Takes about five minutes.
-#   bash scripts/bench.sh [SECONDS]      # measuring time per column and shape (default 8)
+# Runs bench_td3_update (both backends, three shapes) and writes its table, its breakdown and its
+# JSON lines to tools/bench/results/ (the numbers tools/bench/README.md quotes): table.txt and
+# latest.jsonl for the release build, table_portable.txt and latest_portable.jsonl for PRESET=portable.
+#   [PRESET=release|portable|portable-avx2] bash scripts/bench.sh [SECONDS]   (default 8 s per column and shape)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-8}

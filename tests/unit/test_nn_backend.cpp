@@ -166,9 +166,9 @@ TEST_SUITE("nn backend") {
       const auto [yd, dxd, gd] = run(*pair, x, dy);
       const auto [yd2, dxd2, gd2] = run(*pair, x, dy);
       // Relative to each quantity's scale: three layers of float sums of up to 256 terms.
-      CHECK((yd - ye).cwiseAbs().maxCoeff() <= 1e-5 * (1 + ye.cwiseAbs().maxCoeff()));
-      CHECK((dxd - dxe).cwiseAbs().maxCoeff() <= 1e-4 * dxe.cwiseAbs().maxCoeff());
-      CHECK((gd - ge).cwiseAbs().maxCoeff() <= 1e-4 * ge.cwiseAbs().maxCoeff());
+      CHECK((yd - ye).cwiseAbs().maxCoeff() <= 1e-5f * (1 + ye.cwiseAbs().maxCoeff()));
+      CHECK((dxd - dxe).cwiseAbs().maxCoeff() <= 1e-4f * dxe.cwiseAbs().maxCoeff());
+      CHECK((gd - ge).cwiseAbs().maxCoeff() <= 1e-4f * ge.cwiseAbs().maxCoeff());
       // oneDNN is deterministic: the same bits on every call.
       CHECK(yd2 == yd);
       CHECK(dxd2 == dxd);

@@ -281,7 +281,7 @@ int main(int argc, char** argv) {
         critic.init_pytorch(rng);
         rl::nn::Adam adam(critic.parameters().size(), {});
         const rl::nn::Matrix sa = rl::nn::Matrix::Random(obs + act, batch), s = rl::nn::Matrix::Random(obs, batch);
-        const rl::nn::Matrix dq = rl::nn::Matrix::Constant(1, batch, 1.0f / batch);
+        const rl::nn::Matrix dq = rl::nn::Matrix::Constant(1, batch, 1.0f / static_cast<float>(batch));
         const rl::nn::Matrix da = rl::nn::Matrix::Random(act, batch);
         rl::nn::Matrix noise(act, batch);
         const std::vector<std::pair<std::string, std::function<void()>>> parts = {
