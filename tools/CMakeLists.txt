@@ -28,4 +28,4 @@ target_link_libraries(check_listings PRIVATE rl_warnings)
 # The repository's references to itself: Markdown links and anchors, backticked paths, no
 # paths outside the repository (tests/CMakeLists.txt runs it on the source tree).
 add_executable(check_references listings/check_references.cpp)
-target_link_libraries(check_references PRIVATE rl_warnings fmt::fmt)
+target_link_libraries(check_references PRIVATE rl_common)

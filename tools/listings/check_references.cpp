@@ -16,7 +16,6 @@
 //           VAR= prefix are dropped first. Not checked: placeholders and globs (a word with * ? $ < >
 //           { } [ ], NN, N.k or ...), paths git ignores (build/, runs/: .gitignore) and fenced code.
 //  outside  no tracked text file names the folder `shared` + '/', which is not in the repository.
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cctype>
@@ -32,6 +31,8 @@
 
 #include <fmt/format.h>
 
+#include "io/process.hpp"
+
 namespace {
 namespace fs = std::filesystem;
 
@@ -40,27 +41,6 @@ struct Problem {
   int line;
   std::string what;
 };
-
-struct Output {
-  int status;
-  std::string text;
-};
-
-Output run(const std::string& command) {
-  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {128, "cannot run: " + command};
-  std::string text;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, text};
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 std::string read(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -427,12 +407,12 @@ struct Checker {
   bool report_unignored() {
     std::set<std::string> ignored;
     for (std::size_t from = 0; from < untracked_words.size(); from += 100) {
-      std::string command = "git -C " + quote(root.string()) + " check-ignore --no-index --";
+      std::string command = "git -C " + rl::shell_quote(root.string()) + " check-ignore --no-index --";
       for (std::size_t k = from; k < std::min(from + 100, untracked_words.size()); ++k) {
         command += ' ';
-        command += quote(untracked_words[k]);
+        command += rl::shell_quote(untracked_words[k]);
       }
-      const Output out = run(command);
+      const rl::CommandOutput out = rl::run_command(command);
       if (out.status > 1) {
         fmt::print(stderr, "check_references: git check-ignore failed:\n{}", out.text);
         return false;
@@ -448,7 +428,7 @@ struct Checker {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   if (argc != 2) {
     fmt::print(stderr, "usage: check_references ROOT\n");
     return 2;
@@ -459,7 +439,7 @@ int main(int argc, char** argv) {
     fmt::print("check_references: {} is not a git checkout (no .git); skipped\n", c.root.string());
     return 0;
   }
-  const Output listed = run("git -C " + quote(c.root.string()) + " ls-files -z");
+  const rl::CommandOutput listed = rl::run_command("git -C " + rl::shell_quote(c.root.string()) + " ls-files -z");
   if (listed.status != 0) {
     fmt::print(stderr, "check_references: git ls-files failed in {}:\n{}", c.root.string(), listed.text);
     return 2;
@@ -496,4 +476,7 @@ int main(int argc, char** argv) {
   fmt::print("check_references: {} tracked files, {} Markdown; {} links, {} backticked paths; {} problems\n", files.size(),
              markdown, c.links, c.paths, c.problems.size());
   return c.problems.empty() ? 0 : 1;
+} catch (const std::exception& e) {  // git could not be started
+  fmt::print(stderr, "check_references: {}\n", e.what());
+  return 2;
 }
