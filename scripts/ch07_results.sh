@@ -9,6 +9,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${RL_BIN:-build/release/bin}  # RL_BIN: a copy of the binaries, so a rebuild cannot change a sweep midway
+case "${BACKEND:-}" in  # BACKEND=eigen|onednn: --backend for every new run (a resumed run keeps its own)
+  "") nn_flags="" ;;
+  eigen | onednn) nn_flags="--backend $BACKEND" ;;
+  *) echo "$(basename "$0"): BACKEND is '$BACKEND'; allowed: eigen, onednn" >&2; exit 2 ;;
+esac
 hopper_steps=${HOPPER_STEPS:-300000}
 seeds_hopper=${SEEDS_HOPPER:-1 2}
 one() {  # one EXE ALGO TASK PRESET SEED STEPS
@@ -17,11 +22,12 @@ one() {  # one EXE ALGO TASK PRESET SEED STEPS
   if [ -f "$out/config.toml" ]; then
     "$bin/$exe" --out "$out" --resume --quiet
   else
-    "$bin/$exe" --task "$task" --preset "$preset" --seed "$seed" --total-timesteps "$steps" --out "$out" --quiet
+    # shellcheck disable=SC2086  # nn_flags: none or two words
+    "$bin/$exe" --task "$task" --preset "$preset" --seed "$seed" --total-timesteps "$steps" $nn_flags --out "$out" --quiet
   fi
 }
 export -f one
-export bin
+export bin nn_flags
 {
   for s in $seeds_hopper; do echo "ch07_td3 td3 Hopper td3-current $s $hopper_steps"; done
   for s in 1 2 3 4 5; do echo "ch07_td3 td3 InvertedPendulum td3-current $s 100000"; done

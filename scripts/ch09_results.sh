@@ -13,6 +13,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${RL_BIN:-build/release/bin}  # RL_BIN: a copy of the binaries, so a rebuild cannot change a sweep midway
+case "${BACKEND:-}" in  # BACKEND=eigen|onednn: --backend for every new run (a resumed run keeps its own)
+  "") nn_flags="" ;;
+  eigen | onednn) nn_flags="--backend $BACKEND" ;;
+  *) echo "$(basename "$0"): BACKEND is '$BACKEND'; allowed: eigen, onednn" >&2; exit 2 ;;
+esac
 seeds=${SEEDS:-1 2 3 4 5}
 steps=${STEPS:-100000}
 runs=${RUNS:-runs}
@@ -44,11 +49,11 @@ one() {  # one NAME SEED
     "$bin/$exe" --out "$out" --resume --quiet
   else
     # shellcheck disable=SC2086  # flags: several words
-    "$bin/$exe" --task InvertedPendulum $flags --seed "$2" --total-timesteps "$steps" --out "$out" --quiet
+    "$bin/$exe" --task InvertedPendulum $flags --seed "$2" --total-timesteps "$steps" $nn_flags --out "$out" --quiet
   fi
 }
 export -f variant run_dir one
-export bin steps runs data
+export bin steps runs data nn_flags
 for v in $variants; do variant "$v" > /dev/null; done  # refuse an unknown name before running anything
 # --collect-only: copy the finished runs, make the table and the figure, run nothing (for a sweep
 # that is still going, or was stopped).

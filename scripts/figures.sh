@@ -4,9 +4,17 @@
 #   bash scripts/figures.sh [DEST]            # needs a build: cmake --preset release && cmake --build --preset release
 #   bash scripts/figures.sh --only ch04 [DEST] # one chapter's runs and figures
 #   bash scripts/figures.sh --plot-only       # re-plot the committed data in figures/data only
+# RL_BIN=DIR takes the executables from DIR (a copy, so a rebuild cannot change the runs midway);
+# BACKEND=eigen|onednn adds --backend to the runs that train networks (chapters 03 and 04).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=build/release/bin
+bin=${RL_BIN:-build/release/bin}
+nn_flags=""
+case "${BACKEND:-}" in
+  "") ;;
+  eigen | onednn) nn_flags="--backend $BACKEND" ;;
+  *) echo "scripts/figures.sh: BACKEND is '$BACKEND'; allowed: eigen, onednn" >&2; exit 2 ;;
+esac
 plot_only=0
 only=""
 dest=figures
@@ -40,7 +48,8 @@ if [ "$plot_only" -eq 0 ]; then
         --api-iterations 40
   fi
   if want ch03; then
-    run ch03_nn ch03_neural_networks
+    # shellcheck disable=SC2086  # nn_flags: none or two words
+    run ch03_nn ch03_neural_networks $nn_flags
   fi
   if want ch08; then
     run ch08 ch08_random_walk
@@ -49,8 +58,9 @@ if [ "$plot_only" -eq 0 ]; then
     # DQN on CartPole-v1 with the defaults, seeds 1-5, uniform and prioritized replay: two at a time.
     export -f run
     export bin data
-    parallel --will-cite -j 2 --halt now,fail=1 run ch04/uniform/seed{} ch04_dqn --seed {} ::: 1 2 3 4 5
-    parallel --will-cite -j 2 --halt now,fail=1 run ch04/prioritized/seed{} ch04_dqn --prioritized --seed {} ::: 1 2 3 4 5
+    parallel --will-cite -j 2 --halt now,fail=1 run ch04/uniform/seed{} ch04_dqn --seed {} $nn_flags ::: 1 2 3 4 5
+    parallel --will-cite -j 2 --halt now,fail=1 run ch04/prioritized/seed{} ch04_dqn --prioritized --seed {} $nn_flags \
+      ::: 1 2 3 4 5
     cat "$data"/ch04/uniform/seed*.log "$data"/ch04/prioritized/seed*.log
   fi
 fi
