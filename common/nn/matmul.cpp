@@ -96,7 +96,6 @@ class Onednn {
     e->dst = memory(dst_md, engine_, DNNL_MEMORY_NONE);
     e->scratch.resize(pd.scratchpad_desc().get_size());
     e->scratchpad = memory(pd.scratchpad_desc(), engine_, e->scratch.empty() ? nullptr : e->scratch.data());
-    implementation_ = pd.impl_info_str();
     entries_.push_back(std::move(e));
     return *entries_.back();
   }
@@ -121,22 +120,22 @@ class Onednn {
       throw std::runtime_error("oneDNN: matmul failed");
   }
 
-  const std::string& implementation() const { return implementation_; }
-
  private:
   dnnl::engine engine_;
   dnnl::stream stream_;
-  std::vector<std::unique_ptr<Entry>> entries_;
-  std::string implementation_;
+  std::vector<std::unique_ptr<Entry>> entries_;  // a dozen shapes in a run: a linear search is enough
 };
 
+// The process's oneDNN state. Products run on one thread at a time (the training loop's; the
+// batched evaluator steps its copies on threads but runs the actor on the calling thread), so the
+// table of primitives needs no lock.
 Onednn& onednn() {
   // One thread: runs are single-threaded, and sweeps put one run on each core. (oneDNN's OpenMP
   // runtime would otherwise start a thread per core inside every product.)
   static Onednn* instance = [] {
     omp_set_num_threads(1);
-    hold_onednn_isa();  // a portable build: AVX2 kernels on every machine (nn/backend.hpp)
-    return new Onednn();  // never destroyed: products may run from static destructors' callers
+    hold_onednn_isa();  // a portable build: its level's kernels on every machine (nn/backend.hpp)
+    return new Onednn();  // never destroyed, so no product at exit can outlive it
   }();
   return *instance;
 }
