@@ -20,16 +20,15 @@ namespace {
 
 // ---------------------------------------------------------------------------------------- Eigen
 void eigen_matmul(const ConstRef& A, Op op_a, const ConstRef& B, Op op_b, MatrixMap C, Accumulate acc) {
-  const bool add = acc == Accumulate::kYes;
-  if (op_a == Op::kN && op_b == Op::kN) {
-    if (add) C.noalias() += A * B; else C.noalias() = A * B;
-  } else if (op_a == Op::kN) {
-    if (add) C.noalias() += A * B.transpose(); else C.noalias() = A * B.transpose();
-  } else if (op_b == Op::kN) {
-    if (add) C.noalias() += A.transpose() * B; else C.noalias() = A.transpose() * B;
-  } else {
-    if (add) C.noalias() += A.transpose() * B.transpose(); else C.noalias() = A.transpose() * B.transpose();
-  }
+  // The same product expressions the layer used before the seam, so the Eigen bits are unchanged.
+  const auto product = [&](const auto& a, const auto& b) {
+    if (acc == Accumulate::kYes) C.noalias() += a * b;
+    else C.noalias() = a * b;
+  };
+  if (op_a == Op::kN && op_b == Op::kN) product(A, B);
+  else if (op_a == Op::kN) product(A, B.transpose());
+  else if (op_b == Op::kN) product(A.transpose(), B);
+  else product(A.transpose(), B.transpose());
 }
 
 void eigen_linear_forward(const ConstRef& W, const ConstVectorRef& b, const ConstRef& x, MatrixMap y, Activation act) {

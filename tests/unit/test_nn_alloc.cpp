@@ -103,9 +103,5 @@ TEST_CASE("nn: a steady-state TD3 training step makes no heap allocation") {
   REQUIRE(g_allocations.load() >= 1);
 
   for (int i = 0; i < 4; ++i) step.run();  // buffers reach their size
-  g_allocations = 0;
-  g_counting = true;
-  for (int i = 0; i < 10; ++i) step.run();
-  g_counting = false;
-  CHECK(g_allocations.load() == 0);
+  CHECK(allocations(step, 10).first == 0);
 }

@@ -229,41 +229,45 @@ int main(int argc, char** argv) {
       for (const auto& t : {torch, tuned, one})
         if (t) best_torch = std::max(best_torch.value_or(0.0), *t);
       for (std::size_t bi = 0; bi < backends.size(); ++bi) {
-      const bool is_dnn = backends[bi] == rl::nn::Backend::kOnednn;
-      const double steps_per_s = rates[bi];
-      const double gflops = steps_per_s * flops / 1e9;
-      const double own_gemm = is_dnn ? gemm_dnn : gemm_eigen;  // the ceiling of this backend's own products
-      const std::optional<double> ratio = torch ? std::optional(steps_per_s / *torch) : std::nullopt;
-      const std::optional<double> ratio_tuned = tuned ? std::optional(steps_per_s / *tuned) : std::nullopt;
-      const std::optional<double> ratio_one = one ? std::optional(steps_per_s / *one) : std::nullopt;
-      const std::optional<double> ratio_best = best_torch ? std::optional(steps_per_s / *best_torch) : std::nullopt;
-      if (json) {
-        fmt::print("{}\n", nlohmann::json{{"shape", name},
-                                          {"backend", rl::nn::backend_name(backends[bi])},
-                                          {"steps_per_s", steps_per_s},
-                                          {"flops_per_step", flops},
-                                          {"gflops", gflops},
-                                          {"gemm_gflops", gemm_eigen},
-                                          {"gemm_openblas_gflops", gemm_blas},
-                                          {"gemm_onednn_gflops", gemm_dnn},
-                                          {"fma_peak_gflops", peak > 0 ? nlohmann::json(peak) : nlohmann::json(nullptr)},
-                                          {"fraction_of_gemm", gflops / own_gemm},
-                                          {"torch_steps_per_s", or_null(torch)},
-                                          {"ratio_vs_torch", or_null(ratio)},
-                                          {"torch_tuned_steps_per_s", or_null(tuned)},
-                                          {"ratio_vs_torch_tuned", or_null(ratio_tuned)},
-                                          {"torch_one_thread_steps_per_s", or_null(one)},
-                                          {"ratio_vs_torch_one_thread", or_null(ratio_one)},
-                                          {"ratio_vs_best_torch", or_null(ratio_best)}}
-                                          .dump());
-      } else {
-        auto cell = [](const std::optional<double>& v, const char* f) { return v ? fmt::format(fmt::runtime(f), *v) : "-"; };
-        fmt::print(
-            "{:<12} {:<7} {:>8.1f} {:>10.1f} {:>8.1f} {:>10.1f} {:>9.1f} {:>8.1f} {:>6.0f}% {:>7} {:>7} {:>8} {:>8} {:>8} {:>8}\n",
-            name, rl::nn::backend_name(backends[bi]), steps_per_s, flops / 1e6, gflops, gemm_eigen, gemm_blas, gemm_dnn,
-            100 * gflops / own_gemm, cell(torch, "{:.1f}"), cell(tuned, "{:.1f}"), cell(one, "{:.1f}"),
-            cell(ratio, "{:.2f}x"), cell(ratio_tuned, "{:.2f}x"), cell(ratio_one, "{:.2f}x"));
-      }
+        const bool is_dnn = backends[bi] == rl::nn::Backend::kOnednn;
+        const double steps_per_s = rates[bi];
+        const double gflops = steps_per_s * flops / 1e9;
+        const double own_gemm = is_dnn ? gemm_dnn : gemm_eigen;  // the ceiling of this backend's own products
+        const std::optional<double> ratio = torch ? std::optional(steps_per_s / *torch) : std::nullopt;
+        const std::optional<double> ratio_tuned = tuned ? std::optional(steps_per_s / *tuned) : std::nullopt;
+        const std::optional<double> ratio_one = one ? std::optional(steps_per_s / *one) : std::nullopt;
+        const std::optional<double> ratio_best = best_torch ? std::optional(steps_per_s / *best_torch) : std::nullopt;
+        if (json) {
+          fmt::print("{}\n", nlohmann::json{{"shape", name},
+                                            {"backend", rl::nn::backend_name(backends[bi])},
+                                            {"steps_per_s", steps_per_s},
+                                            {"flops_per_step", flops},
+                                            {"gflops", gflops},
+                                            {"gemm_gflops", gemm_eigen},
+                                            {"gemm_openblas_gflops", gemm_blas},
+                                            {"gemm_onednn_gflops", gemm_dnn},
+                                            {"fma_peak_gflops", peak > 0 ? nlohmann::json(peak) : nullptr},
+                                            {"fraction_of_gemm", gflops / own_gemm},
+                                            {"torch_steps_per_s", or_null(torch)},
+                                            {"ratio_vs_torch", or_null(ratio)},
+                                            {"torch_tuned_steps_per_s", or_null(tuned)},
+                                            {"ratio_vs_torch_tuned", or_null(ratio_tuned)},
+                                            {"torch_one_thread_steps_per_s", or_null(one)},
+                                            {"ratio_vs_torch_one_thread", or_null(ratio_one)},
+                                            {"ratio_vs_best_torch", or_null(ratio_best)}}
+                                            .dump());
+        } else {
+          auto cell = [](const std::optional<double>& v, const char* f) {
+            return v ? fmt::format(fmt::runtime(f), *v) : "-";
+          };
+          fmt::print(
+              "{:<12} {:<7} {:>8.1f} {:>10.1f} {:>8.1f} {:>10.1f} {:>9.1f} {:>8.1f} {:>6.0f}% {:>7} {:>7} {:>8} {:>8} "
+              "{:>8} {:>8}\n",
+              name, rl::nn::backend_name(backends[bi]), steps_per_s, flops / 1e6, gflops, gemm_eigen, gemm_blas,
+              gemm_dnn,
+              100 * gflops / own_gemm, cell(torch, "{:.1f}"), cell(tuned, "{:.1f}"), cell(one, "{:.1f}"),
+              cell(ratio, "{:.2f}x"), cell(ratio_tuned, "{:.2f}x"), cell(ratio_one, "{:.2f}x"));
+        }
       }
     }
     rl::nn::set_backend(rl::nn::Backend::kEigen);
