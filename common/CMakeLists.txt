@@ -7,8 +7,10 @@ add_library(rl_common STATIC
   io/process.cpp
   io/progress.cpp
   io/run_folder.cpp
+  io/stop_signal.cpp
   random/rng.cpp
   rl/replay_buffer.cpp
+  stats/robust.cpp
   stats/summary.cpp
   tabular/mdp.cpp
   tabular/mdp_file.cpp

@@ -11,6 +11,14 @@ target_compile_definitions(test_common PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOU
 add_test(NAME unit COMMAND test_common)
 set_tests_properties(unit PROPERTIES LABELS "unit")
 
+# The statistics of chapter 10 (common/stats/robust.hpp), against an oracle made once with
+# scipy, numpy and mpmath (tests/data/stats/make_oracle.py); the test itself needs no Python.
+add_executable(test_stats_robust unit/test_stats_robust.cpp)
+target_link_libraries(test_stats_robust PRIVATE rl_doctest_main)
+target_compile_definitions(test_stats_robust PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_test(NAME unit_stats_robust COMMAND test_stats_robust)
+set_tests_properties(unit_stats_robust PROPERTIES LABELS "unit")
+
 # The network layer beyond its exercises.
 add_executable(test_nn unit/test_nn.cpp)
 target_link_libraries(test_nn PRIVATE rl_doctest_main solutions_03_neural_networks)

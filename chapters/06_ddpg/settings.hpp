@@ -1,5 +1,5 @@
-// The command-line settings of the actor-critic chapters: DDPG's (shared by TD3), and the
-// registration of a preset flag.
+// The command-line settings of the actor-critic chapters: DDPG's (shared by TD3), and DDPG's
+// presets (docs/interfaces.md, "Presets").
 #pragma once
 
 #include <string>
@@ -25,6 +25,23 @@ inline void add_ddpg_settings(rl::Cli& cli, DdpgConfig& c) {
   cli.setting("--tau", c.tau, "Polyak rate of the targets")->check(rl::in_range(0, 1));
   cli.flag_setting("--actor-through-target-critic", c.actor_through_target_critic,
                    "the paper's literal actor gradient through the target critic (errata 11); default: the online critic");
+}
+
+// ch06_ddpg's presets: every one starts with 10,000 uniform random steps and the first update
+// after them.
+inline std::vector<rl::Preset> ddpg_presets() {
+  return {
+      {"our-ddpg", "sfujim/TD3's OurDDPG.py: TD3's networks and settings, without its three changes",
+       {{"hidden", {256, 256}}, {"actor_learning_rate", 3e-4}, {"critic_learning_rate", 3e-4}, {"batch_size", 256},
+        {"random_steps", 10000}, {"learning_starts", 10000}}},
+      {"ddpg-2018", "the TD3 paper's Our DDPG: 400-300, lr 1e-3, batch 100",
+       {{"hidden", {400, 300}}, {"actor_learning_rate", 1e-3}, {"critic_learning_rate", 1e-3}, {"batch_size", 100},
+        {"random_steps", 10000}, {"learning_starts", 10000}}},
+      {"ddpg-original", "Lillicrap et al. 2015, Section 7 (docs/reference/algorithms.md 4.2)",
+       {{"hidden", {400, 300}}, {"action_layer", 1}, {"init", "ddpg"}, {"actor_learning_rate", 1e-4},
+        {"critic_learning_rate", 1e-3}, {"critic_weight_decay", 1e-2}, {"tau", 0.001}, {"batch_size", 64},
+        {"exploration", "ou"}, {"random_steps", 10000}, {"learning_starts", 10000}}},
+  };
 }
 
 }  // namespace ch06

@@ -2,15 +2,20 @@
 // checkpointing and resuming.
 #include "06_ddpg/train_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
+#include "io/stop_signal.hpp"
 #include "stats/summary.hpp"
 #include "tasks/mujoco_task.hpp"
 
@@ -54,6 +59,10 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
   cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation")
       ->check(rl::in_range(1, 10000));
+  cli.setting("--report-episodes", cfg.report_episodes,
+              "episodes per actor per evaluation for the reported curve, of which the first --eval-episodes are "
+              "the swap test's (0: --eval-episodes)")
+      ->check(rl::in_range(0, 10000));
   cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor");
   cli.flag_setting("--eval-in-budget", cfg.eval_in_budget,
                    "count evaluation steps towards --total-timesteps (errata 9); the default does not");
@@ -70,6 +79,9 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
 }
 
 void check_loop_config(const LoopConfig& cfg) {
+  if (cfg.report_episodes != 0 && cfg.report_episodes < cfg.eval_episodes)
+    throw rl::UsageError(fmt::format("--report-episodes {} is below --eval-episodes {}; allowed: 0 or >= {}",
+                                     cfg.report_episodes, cfg.eval_episodes, cfg.eval_episodes));
   if (cfg.buffer_size < cfg.batch_size)
     throw rl::UsageError(fmt::format("--buffer-size {} is smaller than --batch-size {}; allowed: >= batch size",
                                      cfg.buffer_size, cfg.batch_size));
@@ -118,7 +130,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   }
   if (agent.actor().in() != obs_dim || agent.actor().out() != act_dim)
     throw std::logic_error("train: the agent's networks do not fit the task");
-  rl::BatchEvaluator evaluator(*task, cfg.eval_episodes, cfg.eval_threads);
+  rl::BatchEvaluator evaluator(*task, std::max(cfg.eval_episodes, cfg.report_episodes), cfg.eval_threads);
 
   // Independent streams (common/random/rng.hpp): every consumer has its own.
   rl::Rng explore_rng = rl::Rng::stream(run.seed, "exploration");
@@ -217,7 +229,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     fs::create_directories(tmp);
     state.save(tmp / "state.bin");
     static int written_here = 0;
-    if (++written_here == crash_in_checkpoint()) std::_Exit(3);  // a kill in the middle of a checkpoint
+    if (++written_here == crash_in_checkpoint()) std::raise(SIGKILL);  // a kill in the middle of a checkpoint
     rl::nn::save_tensors(tmp / "replay.bin", buffer.tensors());
     save_outputs(tmp);
     const fs::path final_dir = checkpoint_dir / fmt::format("step_{}", step);
@@ -304,10 +316,15 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       for (std::size_t i = 0; i < target.size(); ++i)
         evaluations.row(step, "target", i, target[i].ret, target[i].length);
     }
-    last_online_mean = mean_of(online);
+    last_online_mean = mean_of(online);  // the reported means: every episode
     last_target_mean = mean_of(target);
     best_online_mean = std::max(best_online_mean, last_online_mean);
-    if (hooks.after_evaluation) hooks.after_evaluation(step, online, target);
+    if (!hooks.after_evaluation) return;
+    if (online.size() == static_cast<std::size_t>(cfg.eval_episodes)) return hooks.after_evaluation(step, online, target);
+    auto first = [&](const std::vector<rl::EpisodeResult>& r) {  // the test's sample: the first eval_episodes
+      return std::vector<rl::EpisodeResult>(r.begin(), r.begin() + std::min<std::ptrdiff_t>(cfg.eval_episodes, std::ssize(r)));
+    };
+    hooks.after_evaluation(step, first(online), first(target));
   };
 
   auto start_episode = [&] {
@@ -325,11 +342,15 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   std::vector<float> action(static_cast<std::size_t>(act_dim)), obs_f(static_cast<std::size_t>(obs_dim)),
       next_obs_f(static_cast<std::size_t>(obs_dim));
   std::vector<double> env_action(static_cast<std::size_t>(act_dim));
+  std::string diverged;  // why the run diverged, or empty
   auto learn = [&](std::int64_t iterations) {
     const AddElapsed timing(update_seconds);
-    for (std::int64_t k = 0; k < iterations; ++k) {
+    for (std::int64_t k = 0; k < iterations && diverged.empty(); ++k) {
       buffer.sample(cfg.batch_size, replay_rng, batch);
       last_stats = agent.train(batch);
+      if (!std::isfinite(last_stats.critic_loss))
+        diverged = fmt::format("the critic loss is {} at gradient step {} (environment step {})", last_stats.critic_loss,
+                               agent.iterations(), step);
       if (last_stats.actor_updated) last_actor_loss = last_stats.actor_loss;
       if (agent.iterations() % cfg.log_losses_every == 0)
         losses.row(step, last_stats.critic_loss, last_actor_loss, last_stats.q_mean, agent.iterations());
@@ -337,6 +358,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   };
 
   rl::Progress progress(algo + " " + cfg.task, static_cast<std::uint64_t>(cfg.total_timesteps), !run.quiet);
+  const rl::StopSignals stop;  // SIGTERM, SIGINT: checkpoint and exit 5
   // The budget: environment steps of training, plus evaluation steps with --eval-in-budget.
   auto budget_used = [&] { return step + (cfg.eval_in_budget ? eval_steps : 0); };
   while (budget_used() < cfg.total_timesteps) {
@@ -387,8 +409,15 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     progress.update(static_cast<std::uint64_t>(step), last_online_mean);
     // (checkpoint)
     if (step % cfg.checkpoint_freq == 0 && budget_used() < cfg.total_timesteps) write_checkpoint();
+    if (!diverged.empty()) break;
+    if (stop.requested() && budget_used() < cfg.total_timesteps) {
+      write_checkpoint();
+      progress.finish();
+      throw rl::Stopped(fmt::format("{} at step {}; checkpoint written; continue with --out {} --resume", stop.name(), step,
+                                    folder.path().string()));
+    }
   }
-  if (step % cfg.eval_freq != 0) evaluate();  // the final actors, if the last step was not an evaluation
+  if (step % cfg.eval_freq != 0 && diverged.empty()) evaluate();  // the final actors, if the last step was not an evaluation
   progress.finish();
 
   save_outputs(folder.path());
@@ -408,9 +437,11 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   // This process only (a resumed run counts from its resume): the share of wall time in updates.
   summary["update_seconds"] = update_seconds;
   summary["evaluation_seconds"] = eval_seconds;
+  if (!diverged.empty()) summary["diverged"] = diverged;  // a result, not a fault: the run is complete
   if (hooks.summary) hooks.summary(summary);
   folder.save("summary.json", summary);
   fs::remove_all(checkpoint_dir);  // a finished run needs no checkpoint
+  if (!diverged.empty()) throw rl::Diverged(diverged);
 }
 
 }  // namespace ch06

@@ -10,6 +10,12 @@
 //     every eval_freq steps: eval_episodes deterministic episodes of the online   (evaluate)
 //       actor and of the target actor, on their own task copies and streams
 //     every checkpoint_freq steps: save everything needed to continue bit for bit (checkpoint)
+//     on SIGTERM or SIGINT: a checkpoint, then exit code 5 (rl::kExitStopped)
+//
+// With report_episodes > eval_episodes, each evaluation runs report_episodes episodes per actor
+// (all in evaluations.csv, the reported curve); the first eval_episodes are the swap test's sample.
+// A critic loss that is not finite ends the run as diverged: outputs and summary.json are written,
+// and the program exits with code 4 (rl::kExitDiverged).
 //
 // Outputs (docs/interfaces.md): episodes.csv, evaluations.csv, losses.csv, summary.json, and
 // checkpoints/step_<N>/ (not committed). A run killed at any moment continues with --resume from
@@ -44,7 +50,8 @@ struct LoopConfig {
   bool timeout_terminal = false;           // store time-limit ends as terminal (errata 9; default bootstraps)
   bool contact_forces = true;              // Ant: cfrc_ext via mj_rnePostConstraint (chapter 05)
   std::int64_t eval_freq = 5000;           // environment steps between evaluations
-  int eval_episodes = 10;                  // deterministic episodes per actor per evaluation
+  int eval_episodes = 10;                  // deterministic episodes per actor per evaluation (the swap test's sample)
+  int report_episodes = 0;                 // episodes per actor for the reported curve; 0: eval_episodes
   bool eval_target = true;                 // also evaluate the target actor (Appendix C)
   int eval_threads = 1;                    // threads that step the evaluation copies
   bool paired_evaluation = false;          // evaluate both actors from the same start states

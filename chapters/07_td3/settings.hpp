@@ -21,12 +21,19 @@ inline void add_td3_settings(rl::Cli& cli, Td3Config& td3) {
 // and smoothing noise, in [-1, 1] units, match the C-TD3 code, not the TD3 paper's: that code
 // (sfujim/TD3 bc98e62) adds them in action units, so on InvertedPendulum (max action 3) its noise
 // is 3x smaller.
-inline void apply_td3_2018(Td3Config& td3, ch06::LoopConfig& loop) {
-  td3.base.hidden = {400, 300};
-  td3.base.actor_learning_rate = td3.base.critic_learning_rate = 1e-3;
-  loop.batch_size = 100;
-  loop.random_steps = 10000;
-  loop.learning_starts = 1000;
+inline nlohmann::json td3_2018_settings() {
+  return {{"hidden", {400, 300}}, {"actor_learning_rate", 1e-3}, {"critic_learning_rate", 1e-3},
+          {"batch_size", 100},    {"random_steps", 10000},       {"learning_starts", 1000}};
+}
+
+// ch07_td3's presets.
+inline std::vector<rl::Preset> td3_presets() {
+  return {
+      {"td3-current", "sfujim/TD3 today, docs/reference/algorithms.md 2.1",
+       {{"hidden", {256, 256}}, {"actor_learning_rate", 3e-4}, {"critic_learning_rate", 3e-4}, {"batch_size", 256},
+        {"random_steps", 10000}, {"learning_starts", 10000}}},
+      {"td3-2018", "the TD3 paper and the C-TD3 code, docs/reference/algorithms.md 2.2 and 3.1", td3_2018_settings()},
+  };
 }
 
 }  // namespace ch07

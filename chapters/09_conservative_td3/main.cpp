@@ -12,21 +12,16 @@
 
 namespace {
 
-// --preset: the paper's settings (Section 5.2, Appendix D), or the authors' ICLR code.
-void apply_preset(const std::string& name, ch07::Td3Config& td3, ch06::LoopConfig& loop, ch09::ConservativeConfig& c) {
-  ch07::apply_td3_2018(td3, loop);  // "the same hyper-parameter scheme as ... TD3" (Appendix D)
-  loop.eval_freq = 1000;            // Section 5.2: every 1,000 steps, 10 episodes, 90%
-  loop.eval_episodes = 10;
-  c.criterion.confidence = 0.9;
-  c.swap_start = 10000;             // Appendix D: after the 10,000 random steps
-  if (name == "ctd3-iclr") {        // tesslerc/ConservativePolicyGradient 09172cb (docs/reference/algorithms.md 3.1)
-    loop.eval_freq = 5000;
-    c.criterion.confidence = 0.95;
-    c.swap_start = 100000;
-    loop.train_schedule = "episode";
-    loop.learning_starts = 0;
-    td3.target_noise = "beta";
-  }
+// The paper's settings (Section 5.2, Appendix D), and the authors' ICLR code.
+std::vector<rl::Preset> ctd3_presets() {
+  nlohmann::json ctd3 = ch07::td3_2018_settings();  // "the same hyper-parameter scheme as ... TD3" (Appendix D)
+  ctd3.update({{"eval_freq", 1000}, {"eval_episodes", 10}, {"confidence", 0.9},  // Section 5.2
+               {"swap_start", 10000}});  // Appendix D: after the 10,000 random steps
+  nlohmann::json iclr = ctd3;  // tesslerc/ConservativePolicyGradient 09172cb (docs/reference/algorithms.md 3.1)
+  iclr.update({{"eval_freq", 5000}, {"confidence", 0.95}, {"swap_start", 100000}, {"train_schedule", "episode"},
+               {"learning_starts", 0}, {"target_noise", "beta"}});
+  return {{"ctd3", "the paper's: td3-2018, a test every 1,000 steps on 10 episodes, confidence 0.9", ctd3},
+          {"ctd3-iclr", "the authors' ICLR code", iclr}};
 }
 
 }  // namespace
@@ -38,11 +33,9 @@ int main(int argc, char** argv) {
     ch06::LoopConfig loop;
     ch09::ConservativeConfig cons;
     std::string base = "td3";
-    std::string preset = rl::flag_value(argc, argv, "--preset", "ctd3");
-    apply_preset(preset, td3, loop, cons);
+    std::string preset = "ctd3";
     rl::Cli cli(program, "Conservative TD3: hard target swaps on a statistical test (Algorithm 5)");
-    cli.setting("--preset", preset, "named defaults: ctd3 (the paper's) or ctd3-iclr (the authors' ICLR code)")
-        ->check(rl::one_of({"ctd3", "ctd3-iclr"}));
+    cli.presets(preset, ctd3_presets());
     cli.setting("--base", base, "the base algorithm the rule wraps (errata 14)")->check(rl::one_of({"td3", "ddpg"}));
     ch06::add_loop_settings(cli, loop);
     ch07::add_td3_settings(cli, td3);
@@ -83,6 +76,7 @@ int main(int argc, char** argv) {
     const auto default_path = rl::default_run_path(algo, loop.task, preset, run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
     ch06::check_loop_config(loop);
+    rl::exit_if_dry_run(cli, run);
     std::unique_ptr<ch06::Agent> agent;
     if (base == "td3")
       agent = ch07::make_td3(loop.task, td3, run.seed);

@@ -19,7 +19,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   auto fail = [&](const char* what) {
     const std::string reason = std::strerror(errno);
     ::unlink(tmp.c_str());
-    throw std::runtime_error(std::string("cannot ") + what + " " + path.string() + ": " + reason);
+    throw IoError(std::string("cannot ") + what + " " + path.string() + ": " + reason);
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("create");

@@ -112,9 +112,9 @@ Cli::Cli(std::string program, std::string description)
   app_.get_formatter()->column_width(34);
 }
 
-void Cli::add_record(const std::string& flag, std::function<std::string()> toml,
-                     std::function<nlohmann::json()> json) {
-  records_.push_back({snake(long_name(flag)), std::move(toml), std::move(json)});
+void Cli::add_record(const std::string& flag, CLI::Option* option, std::function<std::string()> toml,
+                     std::function<nlohmann::json()> json, std::function<void(const nlohmann::json&)> assign) {
+  records_.push_back({snake(long_name(flag)), option, std::move(toml), std::move(json), std::move(assign)});
 }
 
 CLI::Option* Cli::flag_setting(const std::string& flag, bool& value, const std::string& help) {
@@ -125,8 +125,33 @@ CLI::Option* Cli::flag_setting(const std::string& flag, bool& value, const std::
   app_.add_flag_callback("--no-" + name, [&value] { value = false; }, "the opposite of --" + name)
       ->configurable(false)
       ->excludes(opt);
-  add_record(flag, [&value] { return toml_value(value); }, [&value] { return nlohmann::json(value); });
+  add_record(flag, opt, [&value] { return toml_value(value); }, [&value] { return nlohmann::json(value); },
+             [&value](const nlohmann::json& j) { value = j.get<bool>(); });
   return opt;
+}
+
+CLI::Option* Cli::presets(std::string& name, std::vector<Preset> table) {
+  std::vector<std::string> names;
+  std::string help = "named defaults:";
+  for (const auto& p : table) {
+    names.push_back(p.name);
+    help += fmt::format("{} {} ({})", names.size() == 1 ? "" : ";", p.name, p.help);
+  }
+  preset_name_ = &name;
+  presets_ = std::move(table);
+  return setting("--preset", name, help)->check(one_of(names));
+}
+
+void Cli::apply_preset(const std::string& name) {
+  const auto p = std::find_if(presets_.begin(), presets_.end(), [&](const Preset& x) { return x.name == name; });
+  if (p == presets_.end()) return;  // an unknown name: the check on --preset reports it
+  for (auto& r : records_)
+    if (r.key != "preset") r.assign(base_defaults_.at(r.key));
+  for (const auto& [key, value] : p->settings.items()) {
+    const auto r = std::find_if(records_.begin(), records_.end(), [&](const Record& x) { return x.key == key; });
+    if (r == records_.end()) throw std::logic_error("preset " + name + ": '" + key + "' is not a setting of " + program_);
+    r->assign(value);
+  }
 }
 
 RunOptions& Cli::run_options() {
@@ -138,6 +163,8 @@ RunOptions& Cli::run_options() {
   app_.add_flag("--resume", run_.resume, "continue the run in --out with the settings saved there")
       ->configurable(false);
   app_.add_flag("--quiet", run_.quiet, "no progress line on stderr")->configurable(false);
+  app_.add_flag("--dry-run", run_.dry_run, "check every setting, print the config.toml the run would write, and stop")
+      ->configurable(false);
   app_.set_config("--config", "", "read settings from a TOML file (the config.toml of a run reproduces it)")
       ->check(CLI::ExistingFile);
   return run_;
@@ -174,42 +201,59 @@ void Cli::parse_once(const std::vector<std::string>& args) {
 
 void Cli::parse(int argc, const char* const* argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  parse_once(args);
-  if (!has_run_options_ || !run_.resume) return;
-
-  if (run_.out.empty()) throw UsageError("--resume: give the run folder with --out");
-  const auto saved_path = run_.out / "config.toml";
-  if (!std::filesystem::exists(saved_path))
-    throw UsageError("--resume: " + run_.out.string() + " holds no run (no config.toml)");
-  if (app_.get_option("--config")->count() > 0)
-    throw UsageError("--resume: do not combine with --config; the run's own config.toml is used");
-
-  // Parse again: the saved settings first, then the command line over them.
-  app_.clear();
-  args.push_back("--config");
-  args.push_back(saved_path.string());
-  parse_once(args);
-  const std::string saved = read_file(saved_path);
-  const std::string merged = settings_toml();
-  if (merged != saved) {
-    // Settings the saved file lacks: it was written by a build that did not have them (the config
-    // parser has already refused settings this build does not know).
-    const auto given = setting_lines(merged), was = setting_lines(saved);
-    std::string missing;
-    for (const auto& [key, line] : given)
-      if (std::none_of(was.begin(), was.end(), [&](const auto& w) { return w.first == key; }))
-        missing += (missing.empty() ? "" : ", ") + key;
-    if (!missing.empty())
-      throw UsageError("--resume: " + saved_path.string() + " was written by a build without the settings " + missing +
-                       "; finish the run with that build, or start a new run");
-    // Else name the first setting that the command line changed.
-    for (const auto& [key, line] : given)
-      for (const auto& [saved_key, saved_line] : was)
-        if (saved_key == key && saved_line != line)
-          throw UsageError("--resume: the command line changes a saved setting (saved: " + saved_line +
-                           "; given: " + line + "); omit it or start a new run");
-    throw UsageError("--resume: " + saved_path.string() + " does not match this program's settings");
+  if (preset_name_) {
+    // So that --help shows the defaults of the preset the command line names.
+    base_defaults_ = settings_json();
+    apply_preset(flag_value(argc, argv, "--preset", *preset_name_));
+    for (const auto& r : records_) r.option->capture_default_str();
   }
+  parse_once(args);
+
+  std::filesystem::path saved_path;
+  if (has_run_options_ && run_.resume) {
+    if (run_.out.empty()) throw UsageError("--resume: give the run folder with --out");
+    saved_path = run_.out / "config.toml";
+    if (!std::filesystem::exists(saved_path))
+      throw UsageError("--resume: " + run_.out.string() + " holds no run (no config.toml)");
+    if (app_.get_option("--config")->count() > 0)
+      throw UsageError("--resume: do not combine with --config; the run's own config.toml is used");
+    // Parse again: the saved settings first, then the command line over them.
+    app_.clear();
+    args.push_back("--config");
+    args.push_back(saved_path.string());
+    parse_once(args);
+  }
+  if (preset_name_) {
+    // The preset is known now, wherever it was named: its settings become the defaults, and
+    // everything given explicitly is parsed again over them.
+    apply_preset(*preset_name_);
+    app_.clear();
+    parse_once(args);
+  }
+  if (!saved_path.empty()) check_resume(saved_path);
+}
+
+void Cli::check_resume(const std::filesystem::path& saved_path) const {
+  const std::string merged = settings_toml();
+  const std::string saved = read_file(saved_path);
+  if (merged == saved) return;
+  const auto given = setting_lines(merged), was = setting_lines(saved);
+  for (const auto& [key, line] : given) {
+    const auto w = std::find_if(was.begin(), was.end(), [&](const auto& x) { return x.first == key; });
+    if (w == was.end()) {
+      // A setting added by a later build: its default reproduces the old behaviour, so the run
+      // continues; given explicitly, it would change the run.
+      const auto r = std::find_if(records_.begin(), records_.end(), [&](const Record& x) { return x.key == key; });
+      if (r != records_.end() && r->option->count() > 0)
+        throw UsageError("--resume: " + saved_path.string() + " was written by a build without the setting " + key +
+                         "; omit it to continue the run with its default, or start a new run");
+    } else if (w->second != line) {
+      throw UsageError("--resume: the command line changes a saved setting (saved: " + w->second + "; given: " + line +
+                       "); omit it or start a new run");
+    }
+  }
+  // Every saved setting is known (the config parser refuses unknown keys) and equal: the files
+  // differ only by settings this build added, at their defaults, or by order.
 }
 
 std::string Cli::settings_toml() const {
@@ -246,6 +290,12 @@ void fix_blocking() {
 #endif
 }
 
+void exit_if_dry_run(const Cli& cli, const RunOptions& run) {
+  if (!run.dry_run) return;
+  std::cout << cli.settings_toml();
+  throw Exit{0};
+}
+
 int run_main(const std::string& program, const std::function<int()>& body) {
   tune_malloc();
   fix_blocking();
@@ -255,10 +305,22 @@ int run_main(const std::string& program, const std::function<int()>& body) {
     return e.code;
   } catch (const UsageError& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
+  } catch (const IoError& e) {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return kExitIo;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return kExitIo;
+  } catch (const Diverged& e) {
+    std::cerr << program << ": diverged: " << e.what() << "\n";
+    return kExitDiverged;
+  } catch (const Stopped& e) {
+    std::cerr << program << ": stopped: " << e.what() << "\n";
+    return kExitStopped;
   } catch (const std::exception& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
-    return 1;
+    return kExitInternal;
   }
 }
 

@@ -35,6 +35,17 @@ struct RunOptions {
   std::filesystem::path out;        // the run folder; empty means the chapter's default folder
   bool resume = false;              // continue the run in --out with its saved settings
   bool quiet = false;               // no progress line
+  bool dry_run = false;             // check everything, print config.toml, write nothing
+};
+
+// A preset: named defaults for some settings, as data. `settings` maps config-file keys
+// (snake_case) to values, e.g. {"hidden": [400, 300], "batch_size": 100}. A preset gives the same
+// settings whether it is named by --preset or by `preset = "..."` in a --config file; flags given
+// explicitly (command line or config file) win over it.
+struct Preset {
+  std::string name;
+  std::string help;           // one line for --help
+  nlohmann::json settings;    // an object; every key must be a setting of the program
 };
 
 enum Bounds { kClosed = 0, kOpenLow = 1, kOpenHigh = 2, kOpen = 3 };
@@ -88,17 +99,27 @@ class Cli {
       opt->delimiter(',');
       if constexpr (std::is_arithmetic_v<typename T::value_type>) opt->check(number_check<typename T::value_type>());
     }
-    add_record(flag, [&value] { return toml_value(value); },
+    add_record(flag, opt, [&value] { return toml_value(value); },
                [&value] {
                  if constexpr (std::is_same_v<T, std::filesystem::path>) return nlohmann::json(value.string());
                  else return nlohmann::json(value);
+               },
+               [&value](const nlohmann::json& j) {
+                 if constexpr (std::is_same_v<T, std::filesystem::path>) value = j.get<std::string>();
+                 else value = j.get<T>();
                });
     return opt;
   }
   // A boolean setting given as --name or --no-name.
   CLI::Option* flag_setting(const std::string& flag, bool& value, const std::string& help);
 
-  // Adds --seed, --out, --resume, --config and --quiet, and returns the values they fill.
+  // --preset NAME, bound to `name` (its default), choosing among `table`: register it before the
+  // settings the presets name. parse() applies the chosen preset's settings as defaults, whether
+  // NAME came from the command line, a --config file or a resumed run's config.toml; --help shows
+  // the values of the preset named on the command line.
+  CLI::Option* presets(std::string& name, std::vector<Preset> table);
+
+  // Adds --seed, --out, --resume, --config, --quiet and --dry-run, and returns the values they fill.
   RunOptions& run_options();
 
   // Parses the command line. On --resume, the settings saved in the run folder's config.toml are
@@ -128,14 +149,18 @@ class Cli {
         },
         "");  // no description: the type name (FLOAT, INT, UINT) already says it
   }
-  void add_record(const std::string& flag, std::function<std::string()> toml,
-                  std::function<nlohmann::json()> json);
+  void add_record(const std::string& flag, CLI::Option* option, std::function<std::string()> toml,
+                  std::function<nlohmann::json()> json, std::function<void(const nlohmann::json&)> assign);
   void parse_once(const std::vector<std::string>& args);
+  void apply_preset(const std::string& name);  // the base defaults, then the preset's settings
+  void check_resume(const std::filesystem::path& saved_path) const;
 
   struct Record {
     std::string key;  // snake_case
+    CLI::Option* option;
     std::function<std::string()> toml;
     std::function<nlohmann::json()> json;
+    std::function<void(const nlohmann::json&)> assign;
   };
   std::string program_;
   CLI::App app_;
@@ -143,6 +168,9 @@ class Cli {
   RunOptions run_;
   std::filesystem::path config_file_;
   bool has_run_options_ = false;
+  std::string* preset_name_ = nullptr;  // set by presets()
+  std::vector<Preset> presets_;
+  nlohmann::json base_defaults_;        // every setting's value before any preset
 };
 
 // The program's name as it was invoked (the file name of argv[0]), for messages and --help.
@@ -151,6 +179,10 @@ std::string program_name(const char* argv0);
 // The value of `--name VALUE` or `--name=VALUE` in argv (the last one wins), or `fallback`. For
 // presets, which must set defaults before the other flags are registered.
 std::string flag_value(int argc, const char* const* argv, const std::string& name, const std::string& fallback);
+
+// --dry-run: prints the settings (config.toml's text) and ends the program with exit code 0. Call
+// it after every check of the settings and before anything is written.
+void exit_if_dry_run(const Cli& cli, const RunOptions& run);
 
 // Keeps large freed blocks in glibc's heap instead of returning them to the OS (see cli.cpp).
 void tune_malloc();

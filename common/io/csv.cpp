@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 
 namespace rl {
@@ -33,12 +34,12 @@ void CsvTable::restore(const std::string& text) {
   std::size_t start = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) throw std::runtime_error("CsvTable::restore: the text does not end with a newline");
+    if (end == std::string::npos) throw UsageError("CsvTable::restore: the text does not end with a newline");
     lines.push_back(text.substr(start, end - start));
     start = end + 1;
   }
   if (lines.empty() || lines.front() != header)
-    throw std::runtime_error("CsvTable::restore: the header is not '" + header + "'");
+    throw UsageError("CsvTable::restore: the header is not '" + header + "'");
   lines_.assign(lines.begin() + 1, lines.end());
 }
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "core/hash.hpp"
 #include "io/atomic_file.hpp"
 
@@ -33,7 +34,7 @@ class Reader {
     return p;
   }
   [[noreturn]] void fail(const std::string& problem) const {
-    throw std::runtime_error(fmt::format("{}: {}", path_.string(), problem));
+    throw UsageError(fmt::format("{}: {} (a corrupt file)", path_.string(), problem));
   }
   std::size_t pos() const { return pos_; }
 

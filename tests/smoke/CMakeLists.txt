@@ -125,6 +125,20 @@ rl_smoke(ch04_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 4\\.[0-9
          CLEAN ${scratch}/mine04 ABSENT ${scratch}/mine04
          COMMAND $<TARGET_FILE:ch04_dqn_mine> --total-timesteps 2000 --learning-starts 100 --out ${scratch}/mine04 --quiet)
 
+# Presets are data: --preset NAME and `preset = "NAME"` in a config file give the same settings.
+set(presets_ch06_ddpg our-ddpg ddpg-2018 ddpg-original)
+set(expect_ch06_ddpg "our-ddpg=batch_size = 256" "ddpg-2018=hidden = \\[400, 300\\]" "ddpg-original=tau = 0.001")
+set(presets_ch07_td3 td3-current td3-2018)
+set(expect_ch07_td3 "td3-current=learning_starts = 10000" "td3-2018=learning_starts = 1000")
+set(presets_ch09_conservative_td3 ctd3 ctd3-iclr)
+set(expect_ch09_conservative_td3 "ctd3=eval_freq = 1000" "ctd3-iclr=target_noise = \"beta\"")
+foreach(exe ch06_ddpg ch07_td3 ch09_conservative_td3)
+  add_test(NAME smoke_${exe}_presets_from_flag_or_file
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> "-DPRESETS=${presets_${exe}}" "-DEXPECT=${expect_${exe}}"
+                   -DSCRATCH=${scratch}/presets_${exe} -P ${CMAKE_CURRENT_SOURCE_DIR}/presets.cmake)
+  set_tests_properties(smoke_${exe}_presets_from_flag_or_file PROPERTIES LABELS "smoke")
+endforeach()
+
 # Slow (not in CI): the default run learns CartPole-v1 (mean >= 475 over 100 greedy episodes).
 add_test(NAME slow_ch04_learns COMMAND ${CMAKE_COMMAND} "-DCMD=${bin};--seed;3;--out;${scratch}/ch04_slow;--quiet"
          -DRC=0 "-DSTDOUT_REGEX=solved" -DCLEAN=${scratch}/ch04_slow -P ${expect})
@@ -186,7 +200,7 @@ foreach(exe ch06_ddpg ch07_td3)
   rl_smoke(${exe}_bad_hidden RC 2 ONE_LINE STDERR_REGEX "--hidden" ABSENT ${out}_bad COMMAND ${bin} --hidden 64,x --out ${out}_bad)
   rl_smoke(${exe}_bad_buffer RC 2 ONE_LINE STDERR_REGEX "--buffer-size" ABSENT ${out}_bad
            COMMAND ${bin} --buffer-size 10 --batch-size 64 --out ${out}_bad)
-  foreach(mode crash kill)
+  foreach(mode crash kill term)
     add_test(NAME smoke_${exe}_resume_after_${mode}
              COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;Hopper;--total-timesteps;3000;--random-steps;500;--learning-starts;500;--eval-freq;1000;--eval-episodes;3;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
                      -DOUT=${scratch}/${exe}_${mode} -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
@@ -259,7 +273,7 @@ rl_smoke(ch09_one_episode RC 2 ONE_LINE STDERR_REGEX "--eval-episodes 1" ABSENT 
          COMMAND ${bin} --eval-episodes 1 --out ${out}_bad)
 rl_smoke(ch09_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 9\\.[12] is not implemented yet" CLEAN ${scratch}/mine09
          COMMAND $<TARGET_FILE:ch09_conservative_td3_mine> ${short09} --out ${scratch}/mine09 --quiet)
-foreach(mode crash kill)
+foreach(mode crash kill term)
   add_test(NAME smoke_ch09_resume_after_${mode}
            COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;InvertedPendulum;--total-timesteps;4000;--random-steps;500;--learning-starts;300;--swap-start;1000;--max-steps-without-swap;1000;--eval-freq;250;--eval-episodes;5;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
                    -DOUT=${scratch}/ch09_${mode} -DMODE=${mode} "-DEXTRA=swaps.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)

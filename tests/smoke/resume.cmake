@@ -1,7 +1,9 @@
 # A run that is interrupted and resumed must write the same CSV files, byte for byte, as one that
 # was not. MODE crash: the process dies in the middle of writing its second checkpoint
-# (RL_TEST_CRASH_IN_CHECKPOINT); MODE kill: SIGKILL at arbitrary moments, resumed until it finishes.
-# -DBIN=... -DARGS=a;b;c -DOUT=dir -DMODE=crash|kill
+# (RL_TEST_CRASH_IN_CHECKPOINT); MODE kill: SIGKILL at arbitrary moments, resumed until it finishes;
+# MODE term: SIGTERM (as Slurm sends before a time limit or a requeue) must give a checkpoint and
+# exit code 5, and the resumed run must finish.
+# -DBIN=... -DARGS=a;b;c -DOUT=dir -DMODE=crash|kill|term
 foreach(dir ${OUT}_reference ${OUT})
   file(REMOVE_RECURSE ${dir})
 endforeach()
@@ -12,8 +14,8 @@ endif()
 if(MODE STREQUAL "crash")
   execute_process(COMMAND ${CMAKE_COMMAND} -E env RL_TEST_CRASH_IN_CHECKPOINT=2 ${BIN} ${ARGS} --out ${OUT} --quiet
                   RESULT_VARIABLE rc OUTPUT_QUIET)
-  if(NOT rc EQUAL 3)
-    message(FATAL_ERROR "expected the injected crash (exit 3), got ${rc}")
+  if(rc EQUAL 0)  # the hook SIGKILLs the process: CMake reports "Child killed"
+    message(FATAL_ERROR "expected the injected crash (SIGKILL), but the run finished")
   endif()
   file(GLOB partial ${OUT}/checkpoints/.tmp_*)
   if(NOT partial)
@@ -22,6 +24,39 @@ if(MODE STREQUAL "crash")
   execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "the resumed run failed: ${rc}")
+  endif()
+elseif(MODE STREQUAL "term")
+  # SIGTERM must land before the run ends: the limit halves until it is cut short.
+  foreach(first_ms 1200 600 300 150)
+    file(REMOVE_RECURSE ${OUT})
+    execute_process(COMMAND timeout --preserve-status -s TERM ${first_ms}e-3 ${BIN} ${ARGS} --out ${OUT} --quiet
+                    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+    if(NOT EXISTS ${OUT}/summary.json)
+      break()
+    endif()
+  endforeach()
+  if(NOT rc EQUAL 5 OR NOT err MATCHES "stopped: SIGTERM at step [0-9]+; checkpoint written")
+    message(FATAL_ERROR "SIGTERM: expected exit code 5 and 'stopped: SIGTERM at step N; checkpoint written', got ${rc}: ${err}")
+  endif()
+  file(GLOB saved ${OUT}/checkpoints/step_*)
+  if(NOT saved)
+    message(FATAL_ERROR "SIGTERM: exit code 5 but no checkpoint")
+  endif()
+  # As if the run had been started by an older build, without the setting report_episodes: a newer
+  # build continues it while the setting keeps its default, and refuses to change it.
+  file(READ ${OUT}/config.toml saved)
+  string(REPLACE "report_episodes = 0\n" "" older "${saved}")
+  if(older STREQUAL saved)
+    message(FATAL_ERROR "config.toml has no line 'report_episodes = 0'; the test tests nothing")
+  endif()
+  file(WRITE ${OUT}/config.toml "${older}")
+  execute_process(COMMAND ${BIN} --out ${OUT} --resume --report-episodes 20 --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "without the setting report_episodes")
+    message(FATAL_ERROR "--resume with a setting the saved run lacks: expected exit code 2, got ${rc}: ${err}")
+  endif()
+  execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the run resumed after SIGTERM failed: ${rc}: ${err}")
   endif()
 else()
   set(kills 0)

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
@@ -39,6 +41,31 @@ Parsed parse(std::vector<std::string> args) {
   p.cli->flag_setting("--slippery", p.s.slippery, "slippery");
   p.cli->setting("--gammas", p.s.gammas, "list")->check(rl::in_range(0, 1, rl::kOpen));
   p.run = &p.cli->run_options();
+  std::vector<const char*> argv = {"prog"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  p.cli->parse(static_cast<int>(argv.size()), argv.data());
+  return p;
+}
+
+// The same program with presets: "fast" and "careful" set iterations and gamma; "careful" also
+// turns off slippery. The preset is registered before the settings it names.
+struct PresetParsed {
+  std::unique_ptr<Settings> settings = std::make_unique<Settings>();
+  Settings& s = *settings;
+  std::unique_ptr<std::string> preset = std::make_unique<std::string>("fast");
+  std::unique_ptr<rl::Cli> cli;
+};
+
+PresetParsed parse_with_presets(std::vector<std::string> args, nlohmann::json careful = {{"iterations", 50},
+                                                                                          {"gamma", 0.999},
+                                                                                          {"slippery", false}}) {
+  PresetParsed p;
+  p.cli = std::make_unique<rl::Cli>("prog", "test program");
+  p.cli->presets(*p.preset, {{"fast", "few iterations", {{"iterations", 3}, {"gamma", 0.9}}}, {"careful", "many", careful}});
+  p.cli->setting("--gamma", p.s.gamma, "discount")->check(rl::in_range(0, 1, rl::kOpen));
+  p.cli->setting("--iterations", p.s.iterations, "n")->check(rl::at_least(1));
+  p.cli->flag_setting("--slippery", p.s.slippery, "slippery");
+  p.cli->run_options();
   std::vector<const char*> argv = {"prog"};
   for (const auto& a : args) argv.push_back(a.c_str());
   p.cli->parse(static_cast<int>(argv.size()), argv.data());
@@ -133,6 +160,43 @@ TEST_SUITE("common") {
     std::filesystem::remove_all(dir);
   }
 
+  TEST_CASE("cli: a preset gives the same settings from --preset and from a config file") {
+    const auto dir = temp_dir("presets");
+    auto by_default = parse_with_presets({});
+    CHECK(by_default.s.iterations == 3);
+    CHECK(by_default.s.gamma == 0.9);
+    auto by_flag = parse_with_presets({"--preset", "careful"});
+    CHECK(by_flag.s.iterations == 50);
+    CHECK(by_flag.s.gamma == 0.999);
+    CHECK_FALSE(by_flag.s.slippery);
+    rl::write_file_atomic(dir / "p.toml", "preset = \"careful\"\n");
+    auto by_file = parse_with_presets({"--config", (dir / "p.toml").string()});
+    CHECK(by_file.cli->settings_toml() == by_flag.cli->settings_toml());
+    // Explicit values win over the preset, from the file or the command line, in any order.
+    rl::write_file_atomic(dir / "q.toml", "preset = \"careful\"\niterations = 7\n");
+    auto mixed = parse_with_presets({"--gamma", "0.5", "--config", (dir / "q.toml").string()});
+    CHECK(mixed.s.iterations == 7);
+    CHECK(mixed.s.gamma == 0.5);
+    CHECK_FALSE(mixed.s.slippery);
+    // --resume of a careful run: the saved file names the preset; its values come back.
+    std::filesystem::create_directories(dir / "run");
+    rl::write_file_atomic(dir / "run" / "config.toml", by_flag.cli->settings_toml());
+    auto resumed = parse_with_presets({"--out", (dir / "run").string(), "--resume"});
+    CHECK(resumed.cli->settings_toml() == by_flag.cli->settings_toml());
+    CHECK_THROWS_AS(parse_with_presets({"--out", (dir / "run").string(), "--resume", "--preset", "fast"}), rl::UsageError);
+    std::filesystem::remove_all(dir);
+  }
+
+  TEST_CASE("cli: presets are checked: an unknown name is bad input, an unknown key a bug") {
+    try {
+      parse_with_presets({"--preset", "reckless"});
+      FAIL("an unknown preset was accepted");
+    } catch (const rl::UsageError& e) {
+      CHECK(std::string(e.what()).find("allowed: fast, careful") != std::string::npos);
+    }
+    CHECK_THROWS_AS(parse_with_presets({"--preset", "careful"}, {{"warp_speed", 9}}), std::logic_error);
+  }
+
   TEST_CASE("cli: --resume loads the saved settings and refuses contradictions") {
     const auto dir = temp_dir("resume");
     auto a = parse({"--gamma", "0.3", "--iterations", "4"});
@@ -147,7 +211,7 @@ TEST_SUITE("common") {
     std::filesystem::remove_all(dir);
   }
 
-  TEST_CASE("cli: --resume of a run saved by a build with fewer settings names the missing ones") {
+  TEST_CASE("cli: --resume of a run saved by a build with fewer settings continues while they keep their defaults") {
     const auto dir = temp_dir("resume_old_build");
     const std::string toml = parse({"--gamma", "0.3"}).cli->settings_toml();
     const auto at = toml.find("iterations = ");
@@ -155,8 +219,12 @@ TEST_SUITE("common") {
     std::string older = toml;
     older.erase(at, toml.find('\n', at) + 1 - at);  // as if this build had added --iterations since
     rl::write_file_atomic(dir / "config.toml", older);
-    const std::string message = error_of({"--out", dir.string(), "--resume"});
-    CHECK(message.find("written by a build without the settings iterations;") != std::string::npos);
+    auto resumed = parse({"--out", dir.string(), "--resume"});  // the new setting at its default: fine
+    CHECK(resumed.s.gamma == 0.3);
+    CHECK(resumed.s.iterations == Settings{}.iterations);
+    // Given explicitly, the new setting would change the run: refused, by name.
+    const std::string message = error_of({"--out", dir.string(), "--resume", "--iterations", "9"});
+    CHECK(message.find("written by a build without the setting iterations;") != std::string::npos);
     CHECK(message.find("changes a saved setting") == std::string::npos);
     std::filesystem::remove_all(dir);
   }

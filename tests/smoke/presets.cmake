@@ -1,0 +1,56 @@
+# A preset gives the same settings from --preset NAME and from `preset = "NAME"` in a --config file
+# (the bug of issue #14: the file's preset named the folder but applied the default preset's values).
+#   cmake -DEXE=path -DPRESETS="a;b" -DEXPECT="a=line;b=line" -DSCRATCH=dir -P presets.cmake
+# For every preset: the two --dry-run outputs are equal, name the preset, and hold the EXPECT line;
+# the presets' outputs differ from each other; the list the program allows is PRESETS, so a new
+# preset fails this test until it is listed here; a flag given beside the file's preset wins.
+cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
+file(MAKE_DIRECTORY ${SCRATCH})
+function(run out)
+  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${EXE} ${ARGN}: exit code ${rc}: ${stderr}")
+  endif()
+  set(${out} "${stdout}" PARENT_SCOPE)
+endfunction()
+
+execute_process(COMMAND ${EXE} --preset no-such-preset --dry-run RESULT_VARIABLE rc ERROR_VARIABLE stderr)
+string(REPLACE ";" ", " listed "${PRESETS}")
+if(NOT rc EQUAL 2 OR NOT stderr MATCHES "allowed: ${listed}\n$")
+  message(FATAL_ERROR "an unknown preset: expected exit code 2 and 'allowed: ${listed}'; got ${rc}: ${stderr}")
+endif()
+
+set(seen "")
+foreach(preset ${PRESETS})
+  run(by_flag --preset ${preset} --dry-run)
+  file(WRITE ${SCRATCH}/${preset}.toml "preset = \"${preset}\"\n")
+  run(by_file --config ${SCRATCH}/${preset}.toml --dry-run)
+  if(NOT by_flag STREQUAL by_file)
+    message(FATAL_ERROR "preset ${preset}: --preset gives\n${by_flag}\nbut a config file naming it gives\n${by_file}")
+  endif()
+  if(NOT by_flag MATCHES "(^|\n)preset = \"${preset}\"\n")
+    message(FATAL_ERROR "preset ${preset}: config.toml does not name it:\n${by_flag}")
+  endif()
+  foreach(item ${EXPECT})
+    string(REGEX MATCH "^([^=]+)=(.*)$" _ "${item}")
+    if(CMAKE_MATCH_1 STREQUAL preset AND NOT by_flag MATCHES "(^|\n)${CMAKE_MATCH_2}\n")
+      message(FATAL_ERROR "preset ${preset}: expected the line '${CMAKE_MATCH_2}' in\n${by_flag}")
+    endif()
+  endforeach()
+  string(REPLACE "preset = \"${preset}\"" "" values "${by_flag}")
+  string(SHA256 values "${values}")
+  if(values IN_LIST seen)
+    message(FATAL_ERROR "preset ${preset}: the same settings as an earlier preset")
+  endif()
+  list(APPEND seen ${values})
+endforeach()
+
+# An explicit flag beside a file's preset wins; the preset's other values stay.
+list(GET PRESETS -1 last)
+run(both --config ${SCRATCH}/${last}.toml --batch-size 7 --dry-run)
+run(alone --preset ${last} --dry-run)
+string(REGEX REPLACE "(^|\n)batch_size = [0-9]+\n" "\\1batch_size = 7\n" want "${alone}")
+if(NOT both STREQUAL want)
+  message(FATAL_ERROR "--batch-size 7 beside preset ${last} from a file:\n${both}\nexpected\n${want}")
+endif()
+message(STATUS "${EXE}: presets ${listed} agree from a flag and from a file")

@@ -1,0 +1,314 @@
+// The statistics of chapter 10 (common/stats/robust.hpp): every function on cases worked by hand
+// (the working is in the comments) and against the values scipy and numpy give, stored once in
+// tests/data/stats/oracle.json by tests/data/stats/make_oracle.py (this test needs no Python); then
+// the bootstrap's degenerate cases, its determinism, and the coverage of its intervals.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "random/rng.hpp"
+#include "stats/robust.hpp"
+
+namespace {
+namespace st = rl::stats;
+using st::Groups;
+using Vec = std::vector<double>;
+
+const nlohmann::json& oracle() {
+  static const nlohmann::json j = nlohmann::json::parse(rl::read_file(std::string(RL_TEST_DATA) + "/stats/oracle.json"));
+  return j;
+}
+
+// Within 1e-12 relative (scipy and numpy sum pairwise, we sum left to right: the last bits differ).
+// An expected 0 must come out within 1e-12 of 0.
+bool close(double actual, double expected) {
+  if (expected == 0) return std::abs(actual) <= 1e-12;
+  return std::abs(actual - expected) <= 1e-12 * std::abs(expected);
+}
+
+#define CHECK_CLOSE(actual, expected)          \
+  do {                                         \
+    const double a_ = (actual), e_ = (expected); \
+    const std::string got_ = fmt::format("{} vs {}", a_, e_); \
+    CAPTURE(got_);                             \
+    CHECK(close(a_, e_));                      \
+  } while (0)
+
+double mean_of_task_means(const Groups& g) {
+  double s = 0;
+  for (const auto& task : g) s += st::mean(task);
+  return s / static_cast<double>(g.size());
+}
+
+}  // namespace
+
+TEST_SUITE("stats_robust") {
+  TEST_CASE("interquartile_mean: by hand, n < 4, and scipy.stats.trim_mean(x, 0.25)") {
+    CHECK(st::interquartile_mean(Vec{3.0}) == 3.0);            // n = 1: k = 0, the value
+    CHECK(st::interquartile_mean(Vec{5, 1, 3}) == 3.0);        // n = 3: k = 0, the plain mean 9 / 3
+    CHECK(st::interquartile_mean(Vec{4, 1, 3, 2}) == 2.5);     // 1 2 3 4, k = 1: mean(2, 3)
+    CHECK(st::interquartile_mean(Vec{10, 1, 2, 3, 4}) == 3.0); // 1 2 3 4 10, k = 1: mean(2, 3, 4); the outlier is gone
+    CHECK(st::interquartile_mean(Vec{9, -50, 1, 2, 3, 4, 5, 70}) == 3.5);  // k = 2: mean(2, 3, 4, 5)
+    CHECK(st::interquartile_mean(Vec(7, 0.1)) == 0.1);        // all equal: that value, exactly
+    CHECK_THROWS_AS(st::interquartile_mean(Vec{}), std::invalid_argument);
+    CHECK_THROWS_AS(st::interquartile_mean(Vec{1, NAN, 2}), std::invalid_argument);
+    for (const auto& c : oracle()["trim_mean"]) {
+      CAPTURE(c["x"].dump());
+      CHECK_CLOSE(st::interquartile_mean(c["x"].get<Vec>()), c["expected"].get<double>());
+    }
+    // Pooled: the IQM of all the groups' values together. 1..8 pooled from two groups: mean(3, 4, 5, 6).
+    CHECK(st::pooled_interquartile_mean(Groups{{8, 1, 2}, {7, 3, 4, 5, 6}}) == 4.5);
+    CHECK_THROWS_AS(st::pooled_interquartile_mean(Groups{{1}, {}}), std::invalid_argument);
+  }
+
+  TEST_CASE("percentile and quantile: type 7 by hand, and numpy.percentile") {
+    const Vec x = {4, 1, 3, 2};  // sorted 1 2 3 4, h = 3 q
+    CHECK(st::percentile(x, 0) == 1.0);
+    CHECK(st::percentile(x, 25) == 1.75);  // h = 0.75: 1 + 0.75 (2 - 1)
+    CHECK(st::percentile(x, 50) == 2.5);   // h = 1.5: 2 + 0.5 (3 - 2)
+    CHECK(st::percentile(x, 100) == 4.0);
+    CHECK(st::quantile(x, 0.5) == 2.5);
+    CHECK(st::quantile(Vec{7.0}, 0.3) == 7.0);  // one value: that value for every q
+    CHECK(st::quantile(Vec(5, 0.1), 0.37) == 0.1);  // all equal: that value, exactly
+    CHECK_THROWS_AS(st::percentile(x, 101), std::invalid_argument);
+    CHECK_THROWS_AS(st::quantile(x, -0.1), std::invalid_argument);
+    CHECK_THROWS_AS(st::quantile(x, NAN), std::invalid_argument);
+    CHECK_THROWS_AS(st::quantile(Vec{}, 0.5), std::invalid_argument);
+    for (const auto& c : oracle()["percentile"]) {
+      const Vec v = c["x"].get<Vec>(), q = c["q"].get<Vec>(), e = c["expected"].get<Vec>();
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        CAPTURE(c["x"].dump());
+        CAPTURE(q[i]);
+        CHECK_CLOSE(st::percentile(v, q[i]), e[i]);
+      }
+    }
+  }
+
+  TEST_CASE("normalize: the random policy to 0, published TD3 to 1") {
+    CHECK(st::normalize(500, 0, 1000) == 0.5);
+    CHECK(st::normalize(-100, 100, 300) == -1.0);  // below the random policy: negative
+    CHECK(st::normalize(Vec{100, 300, 500}, 100, 300) == Vec{0, 1, 2});
+    CHECK_THROWS_AS(st::normalize(1, 5, 5), std::invalid_argument);
+    CHECK_THROWS_AS(st::normalize(1, 0, INFINITY), std::invalid_argument);
+  }
+
+  TEST_CASE("probability_of_improvement: pairs counted by hand, and Mann-Whitney U / (n m) from scipy") {
+    // x = {1, 2, 3} against y = {2, 2}: six pairs; 1 loses twice, 2 ties twice, 3 wins twice: (2 + 0.5 * 2) / 6.
+    CHECK(st::probability_of_improvement(Groups{{1, 2, 3}}, Groups{{2, 2}}) == 0.5);
+    CHECK(st::probability_of_improvement(Groups{{1, 2, 3}}, Groups{{0}}) == 1.0);
+    // Two tasks weigh the same whatever their seed counts: (1 + 0.25) / 2; task 2 is 3 ties and 3 losses of 6.
+    CHECK(st::probability_of_improvement(Groups{{9}, {7, 7, 7}}, Groups{{1, 2, 3, 4}, {7, 8}}) == 0.625);
+    const Groups same = {{3, 1, 4, 1, 5}, {9, 2, 6}};
+    CHECK(st::probability_of_improvement(same, same) == 0.5);
+    CHECK_THROWS_AS(st::probability_of_improvement(Groups{{1}}, Groups{{1}, {2}}), std::invalid_argument);
+    CHECK_THROWS_AS(st::probability_of_improvement(Groups{}, Groups{}), std::invalid_argument);
+    CHECK_THROWS_AS(st::probability_of_improvement(Groups{{1}}, Groups{{}}), std::invalid_argument);
+    for (const auto& c : oracle()["probability_of_improvement"]) {
+      const Groups x = c["x"].get<Groups>(), y = c["y"].get<Groups>();
+      const Vec per_task = c["per_task"].get<Vec>();
+      for (std::size_t t = 0; t < x.size(); ++t)
+        CHECK_CLOSE(st::probability_of_improvement(Groups{x[t]}, Groups{y[t]}), per_task[t]);
+      CHECK_CLOSE(st::probability_of_improvement(x, y), c["expected"].get<double>());
+    }
+  }
+
+  TEST_CASE("performance_profile: the fraction of runs strictly above tau, and numpy.mean(scores > tau)") {
+    // scores 1 2 2 3: above 0: all four; above 1: three; above 2: one (2 is not above 2); above 3: none.
+    CHECK(st::performance_profile(Vec{2, 1, 3, 2}, Vec{0, 1, 2, 2.5, 3}) == Vec{1, 0.75, 0.25, 0.25, 0});
+    CHECK(st::performance_profile(Vec{2, 1}, Vec{}).empty());
+    CHECK_THROWS_AS(st::performance_profile(Vec{}, Vec{1}), std::invalid_argument);
+    CHECK_THROWS_AS(st::performance_profile(Vec{1}, Vec{NAN}), std::invalid_argument);
+    for (const auto& c : oracle()["performance_profile"])
+      CHECK(st::performance_profile(c["scores"].get<Vec>(), c["taus"].get<Vec>()) == c["expected"].get<Vec>());
+  }
+
+  TEST_CASE("standard_deviation, per_seed_std and max_over_seeds: by hand, and numpy.std") {
+    CHECK(st::standard_deviation(Vec{5}, 0) == 0.0);  // one value, ddof 0: no spread
+    CHECK_THROWS_AS(st::standard_deviation(Vec{5}, 1), std::invalid_argument);  // n - ddof = 0
+    CHECK_THROWS_AS(st::standard_deviation(Vec{5, 6}, -1), std::invalid_argument);
+    CHECK(st::standard_deviation(Vec(4, 0.1), 1) == 0.0);  // all equal: exactly 0
+    for (const auto& c : oracle()["std"]) {
+      CAPTURE(c["x"].dump());
+      CHECK_CLOSE(st::standard_deviation(c["x"].get<Vec>(), c["ddof"].get<int>()), c["expected"].get<double>());
+    }
+    // The last two of {1, 100, 2, 4} are {2, 4}: mean 3, squared deviations 1 + 1; ddof 0: sqrt(2 / 2), ddof 1: sqrt(2).
+    const Vec returns = {1, 100, 2, 4};
+    CHECK(st::per_seed_std(returns, 2, 0) == 1.0);
+    CHECK(st::per_seed_std(returns, 2, 1) == std::sqrt(2.0));
+    CHECK(st::per_seed_std(returns, 1000, 0) == st::standard_deviation(returns, 0));  // fewer than k: all of them
+    CHECK_THROWS_AS(st::per_seed_std(returns, 0, 0), std::invalid_argument);
+    CHECK(st::max_over_seeds(Groups{returns, {5, 5, 2, 4}, {0, 0, 0, 3}}, 2, 0) == 1.5);  // 1, 1, 1.5
+    for (const auto& c : oracle()["per_seed_std"]) {
+      const Groups seeds = c["returns_per_seed"].get<Groups>();
+      const auto k = c["last_k"].get<std::size_t>();
+      const int ddof = c["ddof"].get<int>();
+      const Vec expected = c["per_seed"].get<Vec>();
+      for (std::size_t s = 0; s < seeds.size(); ++s) CHECK_CLOSE(st::per_seed_std(seeds[s], k, ddof), expected[s]);
+      CHECK_CLOSE(st::max_over_seeds(seeds, k, ddof), c["max"].get<double>());
+    }
+  }
+
+  TEST_CASE("t_interval and per_seed_std_interval: by hand, degenerate cases, and a 40-digit t quantile (mpmath)") {
+    // {1, 2, 3}: mean 2, s = 1, df 2, where the t quantile has a closed form (2p - 1) / sqrt(2 p (1 - p)):
+    // p = 0.975 gives 0.95 / sqrt(0.04875) = 4.302652729749464 (scipy 1.10's t.ppf says ...911275,
+    // wrong from the 10th digit: see make_oracle.py), half-width 4.3026... / sqrt(3).
+    const double half = 0.95 / std::sqrt(0.04875) / std::sqrt(3.0);
+    const st::Interval i = st::t_interval(Vec{1, 2, 3}, 0.95);
+    CHECK(i.estimate == 2.0);
+    CHECK_CLOSE(i.low, 2 - half);
+    CHECK_CLOSE(i.high, 2 + half);
+    const st::Interval one = st::t_interval(Vec{7.5}, 0.95);  // one seed: no interval is claimed
+    CHECK((one.estimate == 7.5 && one.low == 7.5 && one.high == 7.5));
+    const st::Interval flat = st::t_interval(Vec(6, 0.1), 0.95);  // all equal: zero width at the value
+    CHECK((flat.estimate == 0.1 && flat.low == 0.1 && flat.high == 0.1));
+    CHECK_THROWS_AS(st::t_interval(Vec{}, 0.95), std::invalid_argument);
+    CHECK_THROWS_AS(st::t_interval(Vec{1, 2}, 1.0), std::invalid_argument);
+    for (const auto& c : oracle()["t_interval"]) {
+      CAPTURE(c["x"].dump());
+      const st::Interval t = st::t_interval(c["x"].get<Vec>(), c["confidence"].get<double>());
+      const Vec e = c["expected"].get<Vec>();
+      CHECK_CLOSE(t.estimate, e[0]);
+      CHECK_CLOSE(t.low, e[1]);
+      CHECK_CLOSE(t.high, e[2]);
+    }
+    // Per-seed stds of the last 2 episodes: 1, 1, 1.5 (as above): the t interval of those three.
+    const Groups seeds = {{1, 100, 2, 4}, {5, 5, 2, 4}, {0, 0, 0, 3}};
+    const st::Interval p = st::per_seed_std_interval(seeds, 2, 0, 0.9);
+    const st::Interval direct = st::t_interval(Vec{1, 1, 1.5}, 0.9);
+    CHECK((p.estimate == direct.estimate && p.low == direct.low && p.high == direct.high));
+    const st::Interval single = st::per_seed_std_interval(Groups{{1, 100, 2, 4}}, 2, 0, 0.9);
+    CHECK((single.estimate == 1.0 && single.low == 1.0 && single.high == 1.0));
+  }
+
+  TEST_CASE("count_drops_after_reaching: by hand and against numpy") {
+    CHECK(st::count_drops_after_reaching(Vec{10, 50, 40, 60, 30}, 50) == 2);  // reached at 50; 40 and 30 fall below
+    CHECK(st::count_drops_after_reaching(Vec{10, 20, 30}, 50) == 0);          // never reached
+    CHECK(st::count_drops_after_reaching(Vec{10, 20, 60}, 50) == 0);          // reached last
+    CHECK(st::count_drops_after_reaching(Vec{40, 60, 50, 50, 49}, 50) == 1);  // 50 is not below 50; the 40 came before
+    CHECK(st::count_drops_after_reaching(Vec{50}, 50) == 0);                  // one value
+    CHECK_THROWS_AS(st::count_drops_after_reaching(Vec{}, 50), std::invalid_argument);
+    for (const auto& c : oracle()["count_drops_after_reaching"])
+      CHECK(st::count_drops_after_reaching(c["x"].get<Vec>(), c["threshold"].get<double>()) ==
+            c["expected"].get<int>());
+  }
+
+  TEST_CASE("stratified_bootstrap: degenerate cases give zero width at the value") {
+    // All values equal: every resample is the data, so low = high = estimate = 2.5.
+    const st::Interval flat = st::stratified_bootstrap(Groups{{2.5, 2.5, 2.5}, {2.5, 2.5}},
+                                                       st::pooled_interquartile_mean, 0.95, 200, 1);
+    CHECK((flat.estimate == 2.5 && flat.low == 2.5 && flat.high == 2.5));
+    const st::Interval flat_mean = st::bootstrap_mean(Vec(5, 0.1), 0.95, 200, 1);
+    CHECK((flat_mean.estimate == 0.1 && flat_mean.low == 0.1 && flat_mean.high == 0.1));
+    // One seed per task: each task resamples to itself. The mean of task means: (1 + 5 + 3) / 3.
+    const st::Interval single = st::stratified_bootstrap(Groups{{1}, {5}, {3}}, mean_of_task_means, 0.95, 200, 1);
+    CHECK((single.estimate == 3.0 && single.low == 3.0 && single.high == 3.0));
+    // One resample: both ends are that resample's statistic.
+    const st::Interval r1 = st::bootstrap_mean(Vec{1, 2, 3}, 0.9, 1, 4);
+    CHECK(r1.low == r1.high);
+    CHECK_THROWS_AS(st::bootstrap_mean(Vec{1, 2}, 0.0, 100, 1), std::invalid_argument);
+    CHECK_THROWS_AS(st::bootstrap_mean(Vec{1, 2}, 1.0, 100, 1), std::invalid_argument);
+    CHECK_THROWS_AS(st::bootstrap_mean(Vec{1, 2}, 0.9, 0, 1), std::invalid_argument);
+    CHECK_THROWS_AS(st::bootstrap_mean(Vec{}, 0.9, 10, 1), std::invalid_argument);
+    CHECK_THROWS_AS(st::stratified_bootstrap(Groups{{1}, {}}, mean_of_task_means, 0.9, 10, 1), std::invalid_argument);
+    CHECK_THROWS_AS(st::stratified_bootstrap(Groups{{1, 2}}, [](const Groups&) { return NAN; }, 0.9, 10, 1),
+                    std::invalid_argument);
+  }
+
+  TEST_CASE("stratified_bootstrap: each group keeps its size and its own values; a worked distribution") {
+    // Groups of different sizes: the statistic sees 8 values drawn from group 0 and 1 from group 1.
+    const Groups g = {{1, 2, 3, 4, 5, 6, 7, 8}, {100}};
+    bool shapes_ok = true;
+    const st::Interval i = st::stratified_bootstrap(
+        g,
+        [&](const Groups& r) {
+          shapes_ok = shapes_ok && r.size() == 2 && r[0].size() == 8 && r[1].size() == 1 && r[1][0] == 100;
+          for (double v : r[0]) shapes_ok = shapes_ok && v >= 1 && v <= 8 && v == std::floor(v);
+          return st::mean(r[0]);
+        },
+        0.95, 500, 3);
+    CHECK(shapes_ok);
+    CHECK(i.estimate == 4.5);
+    CHECK((i.low >= 1 && i.low < 4.5 && i.high > 4.5 && i.high <= 8));
+    // x = {0, 1}: a resample's mean is 0, 0.5 or 1 with probabilities 1/4, 1/2, 1/4. With 4000
+    // resamples about 1000 (standard deviation 27) are 0 and 1000 are 1, far more than the 2.5% (100)
+    // at each end, so the 95% interval is [0, 1] exactly; the 40% interval, the 30% and 70%
+    // quantiles, falls inside the run of 0.5s (from about 25% to 75%), so it is [0.5, 0.5].
+    const st::Interval coin = st::bootstrap_mean(Vec{0, 1}, 0.95, 4000, 11);
+    CHECK((coin.estimate == 0.5 && coin.low == 0.0 && coin.high == 1.0));
+    const st::Interval half = st::bootstrap_mean(Vec{0, 1}, 0.4, 4000, 11);
+    CHECK((half.low == 0.5 && half.high == 0.5));
+  }
+
+  TEST_CASE("stratified_bootstrap: the same seed gives the same bits, another seed another interval") {
+    rl::Rng rng = rl::Rng::stream(5, "test_stats_robust");
+    Groups g(4);
+    for (auto& task : g)
+      for (int s = 0; s < 7; ++s) task.push_back(rng.normal(100, 30));
+    const st::Interval a = st::stratified_bootstrap(g, st::pooled_interquartile_mean, 0.95, 1000, 42);
+    const st::Interval b = st::stratified_bootstrap(g, st::pooled_interquartile_mean, 0.95, 1000, 42);
+    const st::Interval c = st::stratified_bootstrap(g, st::pooled_interquartile_mean, 0.95, 1000, 43);
+    CHECK((a.estimate == b.estimate && a.low == b.low && a.high == b.high));
+    CHECK(a.estimate == c.estimate);
+    CHECK((a.low != c.low || a.high != c.high));
+    CHECK((a.low < a.estimate && a.estimate < a.high));
+    // bootstrap_mean is the one-group case of stratified_bootstrap, draw for draw.
+    const st::Interval m1 = st::bootstrap_mean(g[0], 0.9, 500, 8);
+    const st::Interval m2 = st::stratified_bootstrap(Groups{g[0]}, [](const Groups& r) { return st::mean(r[0]); },
+                                                     0.9, 500, 8);
+    CHECK((m1.estimate == m2.estimate && m1.low == m2.low && m1.high == m2.high));
+  }
+
+  TEST_CASE("probability_of_improvement_interval: degenerate cases and determinism") {
+    // Every x above every y, in every resample too: [1, 1] at 1.
+    const st::Interval win = st::probability_of_improvement_interval(Groups{{5, 6, 7}, {9}}, Groups{{1, 2}, {3, 4}},
+                                                                     0.95, 300, 1);
+    CHECK((win.estimate == 1.0 && win.low == 1.0 && win.high == 1.0));
+    const st::Interval tie = st::probability_of_improvement_interval(Groups{{3, 3}}, Groups{{3}}, 0.95, 300, 1);
+    CHECK((tie.estimate == 0.5 && tie.low == 0.5 && tie.high == 0.5));
+    rl::Rng rng = rl::Rng::stream(6, "test_stats_robust");
+    Groups x(3), y(3);
+    for (int t = 0; t < 3; ++t)
+      for (int s = 0; s < 8; ++s) {
+        x[t].push_back(rng.normal(1.0, 1.0));
+        y[t].push_back(rng.normal(0.0, 1.0));
+      }
+    const st::Interval a = st::probability_of_improvement_interval(x, y, 0.95, 1000, 42);
+    const st::Interval b = st::probability_of_improvement_interval(x, y, 0.95, 1000, 42);
+    const st::Interval c = st::probability_of_improvement_interval(x, y, 0.95, 1000, 43);
+    CHECK(a.estimate == st::probability_of_improvement(x, y));
+    CHECK((a.estimate == b.estimate && a.low == b.low && a.high == b.high));
+    CHECK((a.low != c.low || a.high != c.high));
+    CHECK((0 <= a.low && a.low < a.estimate && a.estimate < a.high && a.high <= 1));
+    CHECK_THROWS_AS(st::probability_of_improvement_interval(x, Groups{{1}}, 0.95, 10, 1), std::invalid_argument);
+  }
+
+  TEST_CASE("bootstrap_mean: the 95% interval covers the true mean about 90% of the time at n = 10") {
+    // 2000 samples of 10 values from N(5, 2^2), each with its own bootstrap seed. The percentile
+    // bootstrap of a mean is too narrow at small n: it is close to mean -/+ 1.96 s0 / sqrt(n) with s0
+    // the standard deviation of ddof 0, whose coverage is P(|T_9| < 1.96 sqrt(9/10)) = 0.904
+    // (simulations: numpy, 20,000 samples, 0.9036; this code, 20,000 samples, 0.9007). The count of
+    // 2000 has a binomial standard deviation of sqrt(2000 * 0.90 * 0.10) = 13, so the bounds 88% and
+    // 98% (1760 and 1960) lie 3 standard deviations below the expected 1802 and far above it: they
+    // do not fail by chance, and they catch an interval that is too narrow (a resample of the wrong
+    // size, a quantile at the wrong level) or too wide (even the exact t interval covers 95%).
+    // This stream gives 1776 (88.8%), 1.9 standard deviations below the expectation.
+    rl::Rng rng = rl::Rng::stream(2021, "coverage");
+    int covered = 0;
+    for (int k = 0; k < 2000; ++k) {
+      Vec x(10);
+      for (double& v : x) v = rng.normal(5.0, 2.0);
+      const st::Interval i = st::bootstrap_mean(x, 0.95, 1000, static_cast<std::uint64_t>(k));
+      covered += i.low <= 5.0 && 5.0 <= i.high;
+    }
+    CAPTURE(covered);
+    CHECK(covered >= 1760);
+    CHECK(covered <= 1960);
+  }
+}
