@@ -293,3 +293,40 @@ rl_smoke(swaptest_not_a_number RC 2 ONE_LINE STDERR_REGEX "returns_bad.txt:2: 'a
 rl_smoke(swaptest_nan RC 2 ONE_LINE STDERR_REGEX "returns_nan.txt:2" COMMAND ${swaptest} ${data}/returns_flat.txt ${data}/returns_nan.txt)
 rl_smoke(swaptest_missing RC 2 ONE_LINE STDERR_REGEX "cannot open" COMMAND ${swaptest} /nonexistent ${data}/returns_flat.txt)
 rl_smoke(swaptest_too_few RC 2 ONE_LINE STDERR_REGEX "needs at least 2" COMMAND ${swaptest} ${data}/returns_one.txt ${data}/returns_flat.txt)
+
+# Chapter 10: the experiments engine. Every experiment runs at smoke scale on this machine; the
+# figure3 smoke sweep runs again on a private one-node Slurm cluster (tests/slurm), with a
+# requeue in mid-run, and must collect the same results.json byte for byte.
+set(ch10 $<TARGET_FILE:ch10_experiments>)
+set(ch10_out ${scratch}/ch10)
+rl_smoke(ch10_help RC 0 STDOUT_REGEX "plan.*run.*status.*collect" COMMAND ${ch10} --help)
+rl_smoke(ch10_list RC 0 STDOUT_REGEX "figure3 +TD3 and Conservative TD3.*Table 1" COMMAND ${ch10} list)
+rl_smoke(ch10_bad_experiment RC 2 ONE_LINE STDERR_REGEX "unknown experiment 'figure99'; allowed: ablation, figure1, figure3, figure4"
+         COMMAND ${ch10} plan figure99 --scale smoke)
+rl_smoke(ch10_bad_scale RC 2 ONE_LINE STDERR_REGEX "--scale: huge not in" COMMAND ${ch10} plan figure3 --scale huge)
+rl_smoke(ch10_no_subcommand RC 2 ONE_LINE STDERR_REGEX "subcommand" COMMAND ${ch10})
+rl_smoke(ch10_bad_index RC 2 ONE_LINE STDERR_REGEX "does not exist: start the sweep" COMMAND ${ch10} exec figure3 --scale smoke --index 0 --out ${ch10_out}/none)
+foreach(bad bad_key not_toml bad_executable)
+  set(regex_bad_key "bad_key.toml: configuration\\[0\\]\\.setings: unknown key; allowed: ")
+  set(regex_not_toml "not_toml.toml:1: not valid TOML")
+  set(regex_bad_executable "bad_executable.toml: configuration\\[0\\]\\.executable: 'ch11_sac'; allowed: ")
+  rl_smoke(ch10_malformed_${bad} RC 2 ONE_LINE STDERR_REGEX "${regex_${bad}}"
+           COMMAND ${CMAKE_COMMAND} -E env RL_EXPERIMENTS=${CMAKE_SOURCE_DIR}/tests/data/ch10 ${ch10} plan ${bad} --scale smoke)
+endforeach()
+rl_smoke(ch10_plan_seed_major RC 0 STDOUT_REGEX "^[^\n]*figure3/smoke/td3/Hopper/td3-2018/seed1\tch07_td3 --task Hopper --seed 1 --total-timesteps 1200 "
+         COMMAND ${ch10} plan figure3 --scale smoke --out ${ch10_out})
+foreach(experiment figure1 figure3 figure4 ablation)
+  rl_smoke(ch10_${experiment}_smoke RC 0 CLEAN ${ch10_out}/${experiment}
+           STDOUT_REGEX "collected ([0-9]+) of \\1 runs of ${experiment} at scale smoke"
+           COMMAND ${ch10} run ${experiment} --scale smoke --jobs 2 --out ${ch10_out})
+  rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "runs: [0-9]+ done; ([0-9]+) of \\1 environment steps \\(100.0%\\)"
+           DEPENDS smoke_ch10_${experiment}_smoke COMMAND ${ch10} status ${experiment} --scale smoke --out ${ch10_out})
+endforeach()
+set_tests_properties(smoke_ch10_figure4_smoke PROPERTIES DEPENDS smoke_ch10_figure3_smoke)
+add_test(NAME smoke_ch10_slurm_same_results
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_ch10_slurm.sh ${ch10} ${scratch}/ch10_slurm
+                 ${ch10_out}/figure3/smoke/results/results.json)
+set_tests_properties(smoke_ch10_slurm_same_results PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 600
+                     DEPENDS smoke_ch10_figure3_smoke)
+add_test(NAME smoke_slurm_cluster COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_cluster.sh ${scratch}/slurm_cluster)
+set_tests_properties(smoke_slurm_cluster PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,32 @@
+// plan --estimate: CPU-hours per run, from each run's full settings (the executable's --dry-run)
+// and a committed table of measured throughput (throughput.toml, written by scripts/throughput.sh).
+//
+//   seconds = total_timesteps / train[network][task]                      (act, store, learn)
+//           + evaluations * actors * episodes * 1000 / evaluate[task]      (evaluate)
+//
+// with evaluations = total_timesteps / eval_freq + 1, actors = 2 with eval_target (else 1) and
+// episodes = max(eval_episodes, report_episodes). Every evaluation episode is counted at the time
+// limit of 1,000 steps, so the estimate is an upper bound; shorter episodes (a falling Hopper)
+// make the runs faster.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "10_experiments/experiment.hpp"
+
+namespace ch10 {
+
+struct Estimate {
+  double seconds = 0;
+  double train_seconds = 0, eval_seconds = 0;
+};
+
+// The estimate of every run (runs the executables in `bin` with --dry-run, once per distinct
+// setting list). Throws rl::UsageError when the table has no measurement for a run's network or task.
+std::vector<Estimate> estimate(const std::vector<Run>& runs, const std::filesystem::path& bin);
+
+// Prints DIR<TAB>CPU-hours per run and the totals; returns 0.
+int print_estimate(const std::vector<Run>& runs, const std::filesystem::path& bin);
+
+}  // namespace ch10

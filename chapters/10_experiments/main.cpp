@@ -1,0 +1,172 @@
+// ch10_experiments: the paper's experiments at any scale, on this machine or a Slurm cluster.
+//
+//   ch10_experiments list
+//   ch10_experiments plan EXPERIMENT --scale smoke|here|paper [--out ROOT] [--estimate]
+//   ch10_experiments run EXPERIMENT --scale S [--backend local|slurm] [--jobs N] [--out ROOT] ...
+//   ch10_experiments status EXPERIMENT --scale S [--out ROOT]
+//   ch10_experiments collect EXPERIMENT --scale S [--out ROOT]
+//   ch10_experiments exec EXPERIMENT --scale S --index I [--out ROOT]   (one run: a Slurm array task)
+//
+// See README.md in this folder and docs/interfaces.md.
+#include <unistd.h>
+
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "10_experiments/collect.hpp"
+#include "10_experiments/estimate.hpp"
+#include "10_experiments/experiment.hpp"
+#include "10_experiments/runner.hpp"
+#include "10_experiments/slurm.hpp"
+#include "core/error.hpp"
+#include "io/cli.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The folder this program lives in: the chapter executables are built beside it.
+fs::path own_folder() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path(".") : self.parent_path();
+}
+
+// The experiment a sweep folder was frozen with, if any, else the one in experiments/.
+ch10::Experiment experiment_for(const std::string& name, const fs::path& sweep) {
+  if (fs::exists(sweep / "experiment.toml")) {
+    ch10::Experiment e = ch10::load_experiment_file(sweep / "experiment.toml");
+    e.name = name;
+    return e;
+  }
+  return ch10::load_experiment(name);
+}
+
+struct Common {
+  std::string experiment, scale;
+  fs::path root = "runs/ch10";
+};
+
+void add_common(CLI::App* app, Common& c) {
+  app->add_option("experiment", c.experiment, "experiment name (see `list`)")->required();
+  app->add_option("--scale", c.scale, "smoke, here or paper")->required()->check(CLI::IsMember(ch10::scale_names()));
+  app->add_option("--out", c.root, "the sweeps' root folder")->capture_default_str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return rl::run_main("ch10_experiments", [&] {
+    CLI::App app("The paper's experiments (chapter 10): plan, run, watch and collect sweeps of runs", "ch10_experiments");
+    app.require_subcommand(1);
+    app.get_formatter()->column_width(30);
+
+    CLI::App* list = app.add_subcommand("list", "the experiments and what each produces");
+
+    Common plan_c;
+    bool estimate = false;
+    CLI::App* plan = app.add_subcommand("plan", "one line per run: RUN_DIR<TAB>COMMAND, seed-major");
+    add_common(plan, plan_c);
+    plan->add_flag("--estimate", estimate, "CPU-hours per run and in total, from the measured throughput table");
+
+    Common run_c;
+    std::string backend = "local";
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    ch10::SlurmOptions slurm;
+    CLI::App* run = app.add_subcommand("run", "run the unfinished runs here (local) or submit them as a job array (slurm)");
+    add_common(run, run_c);
+    run->add_option("--backend", backend, "local (this machine) or slurm (sbatch)")->check(CLI::IsMember({"local", "slurm"}))
+        ->capture_default_str();
+    run->add_option("--jobs", jobs, "local: runs at a time (default: the number of cores)")->check(CLI::Range(1, 1024))
+        ->capture_default_str();
+    run->add_option("--max-parallel", slurm.max_parallel, "slurm: at most this many array tasks at once (%T)")
+        ->check(CLI::Range(0, 100000));
+    run->add_option("--partition", slurm.partition, "slurm: sbatch --partition");
+    run->add_option("--account", slurm.account, "slurm: sbatch --account");
+    run->add_option("--time", slurm.time, "slurm: sbatch --time, each task's limit (e.g. 4:00:00)");
+    run->add_option("--mem", slurm.mem, "slurm: sbatch --mem, per task (e.g. 4G)");
+    run->add_option("--sbatch-option", slurm.sbatch_args, "slurm: another sbatch option, verbatim (repeatable)")
+        ->allow_extra_args(false);
+    run->add_option("--signal-seconds", slurm.signal_seconds, "slurm: SIGTERM this long before the time limit")
+        ->check(CLI::Range(1, 65535))->capture_default_str();
+    run->add_flag("--dry-run", slurm.dry_run, "slurm: write the scripts and print the sbatch commands; submit nothing");
+
+    Common status_c;
+    CLI::App* status = app.add_subcommand("status", "each run: done, diverged, running, stopped, failed, interrupted or pending");
+    add_common(status, status_c);
+
+    Common collect_c;
+    CLI::App* collect = app.add_subcommand("collect", "the experiment's tables, figures and results.json from its runs");
+    add_common(collect, collect_c);
+
+    Common exec_c;
+    std::size_t index = 0;
+    CLI::App* exec = app.add_subcommand("exec", "run line INDEX of a frozen plan (what a Slurm array task calls)");
+    add_common(exec, exec_c);
+    exec->add_option("--index", index, "the plan's line, from 0")->required();
+
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      fmt::print("{}", app.help());
+      return 0;
+    } catch (const CLI::CallForAllHelp&) {
+      fmt::print("{}", app.help("", CLI::AppFormatMode::All));
+      return 0;
+    } catch (const CLI::ParseError& e) {
+      throw rl::UsageError(std::string(e.what()) + " (see --help)");
+    }
+
+    if (*list) {
+      for (const auto& name : ch10::experiment_names()) {
+        const ch10::Experiment e = ch10::load_experiment(name);
+        std::string scales;
+        for (const auto& [s, _] : e.scales) scales += (scales.empty() ? "" : ", ") + s;
+        fmt::print("{:<10} {}\n{:<10} regenerates: {}; scales: {}\n", name, e.title, "", e.paper, scales);
+      }
+      return 0;
+    }
+    if (*plan) {
+      const auto sweep = ch10::sweep_dir(plan_c.root, plan_c.experiment, plan_c.scale);
+      const auto e = experiment_for(plan_c.experiment, sweep);
+      const auto runs = ch10::plan(e, plan_c.scale, plan_c.root);
+      if (estimate) return ch10::print_estimate(runs, own_folder());
+      for (const auto& r : runs) fmt::print("{}\t{}\n", r.dir.string(), r.command());
+      return 0;
+    }
+    if (*run) {
+      const auto sweep = ch10::sweep_dir(run_c.root, run_c.experiment, run_c.scale);
+      const auto e = experiment_for(run_c.experiment, sweep);
+      const auto runs = ch10::plan(e, run_c.scale, run_c.root);
+      ch10::freeze(runs, run_c.root, sweep, own_folder());
+      if (!fs::exists(sweep / "experiment.toml"))
+        fs::copy_file(ch10::experiments_dir() / (run_c.experiment + ".toml"), sweep / "experiment.toml");
+      if (backend == "slurm") return ch10::submit_slurm(run_c.experiment, run_c.scale, runs.size(), run_c.root, sweep, slurm);
+      const int code = ch10::run_local(runs, run_c.root, sweep, jobs);
+      if (code == rl::kExitFinished) return ch10::collect(e, run_c.scale, run_c.root);
+      return code;
+    }
+    if (*status) {
+      const auto sweep = ch10::sweep_dir(status_c.root, status_c.experiment, status_c.scale);
+      const auto e = experiment_for(status_c.experiment, sweep);
+      return ch10::print_status(ch10::plan(e, status_c.scale, status_c.root), sweep);
+    }
+    if (*collect) {
+      const auto sweep = ch10::sweep_dir(collect_c.root, collect_c.experiment, collect_c.scale);
+      return ch10::collect(experiment_for(collect_c.experiment, sweep), collect_c.scale, collect_c.root);
+    }
+    if (*exec) {
+      const auto sweep = ch10::sweep_dir(exec_c.root, exec_c.experiment, exec_c.scale);
+      const auto runs = ch10::read_frozen_plan(sweep);
+      if (index >= runs.size())
+        throw rl::UsageError(fmt::format("--index {}: the plan has {} runs; allowed: 0 to {}", index, runs.size(),
+                                         runs.size() - 1));
+      const int code = ch10::exec_one(runs[index], exec_c.root, sweep, true);
+      // A diverged run is complete: a result, not a failure (the collect job must still run).
+      return code == rl::kExitDiverged ? rl::kExitFinished : code;
+    }
+    return 0;
+  });
+}

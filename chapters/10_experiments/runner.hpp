@@ -1,0 +1,53 @@
+// Running a plan: a frozen copy of it and of the executables under ROOT, one run at a time
+// (exec, what a Slurm array task calls) or N at a time on this machine (run_local), and the
+// state of every run (status).
+//
+//   ROOT/bin/                        the chapter executables, copied, and REVISION (the build's commit)
+//   ROOT/<experiment>/<scale>/
+//     plan.json, plan.tsv            the plan, frozen at the first `run` (RUN_DIR<TAB>COMMAND)
+//     logs/<run>.log                 the run's stdout and stderr, appended at each start
+//     logs/<run>.exit                its last exit code; logs/<run>.running: "HOST PID" while it runs
+//     <algorithm>/<task>/<variant>/seed<k>/   the run folders
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "10_experiments/experiment.hpp"
+
+namespace ch10 {
+
+// The folder of one experiment at one scale, and the files in it.
+std::filesystem::path sweep_dir(const std::filesystem::path& root, const std::string& experiment, const std::string& scale);
+std::filesystem::path log_file(const std::filesystem::path& sweep, const Run& run, const std::string& ext);
+
+// Copies the executables the plan needs into ROOT/bin (with REVISION) unless they are there, and
+// writes plan.json and plan.tsv, or checks that the ones there are the same plan (rl::UsageError
+// if not: a sweep cannot change midway). `bin` is where the executables are built.
+void freeze(const std::vector<Run>& runs, const std::filesystem::path& root, const std::filesystem::path& sweep,
+            const std::filesystem::path& bin);
+std::vector<Run> read_frozen_plan(const std::filesystem::path& sweep);
+
+// Runs one run: skips it if complete, resumes it if its folder holds a run, starts it otherwise;
+// passes SIGTERM and SIGINT on to it. Returns the run's exit code (rl::ExitCode).
+int exec_one(const Run& run, const std::filesystem::path& root, const std::filesystem::path& sweep, bool verbose);
+
+// Runs every unfinished run, `jobs` at a time, in plan order. On SIGTERM or SIGINT: passes it on,
+// starts nothing more, waits for the runs' checkpoints, and returns rl::kExitStopped. Otherwise
+// returns 0 when every run is complete (finished or diverged), rl::kExitInternal if any failed.
+int run_local(const std::vector<Run>& runs, const std::filesystem::path& root, const std::filesystem::path& sweep,
+              int jobs);
+
+// One run's state.
+struct RunState {
+  std::string state;   // done, diverged, running, stopped, failed, interrupted, pending
+  std::string detail;  // e.g. "checkpoint at step 40000", "exit 2 (bad input): ..."
+  std::int64_t steps_done = 0;
+};
+RunState run_state(const Run& run, const std::filesystem::path& sweep);
+
+// Prints one line per run and the totals; returns 0.
+int print_status(const std::vector<Run>& runs, const std::filesystem::path& sweep);
+
+}  // namespace ch10
