@@ -68,6 +68,7 @@ fi
 for script in figures/*.gp; do
   name=$(basename "$script" .gp)
   [ "$name" = style ] && continue
+  case $name in ch10_*) continue ;; esac  # drawn by `ch10_experiments collect` from a sweep's results/
   want "${name%%_*}" || continue
   echo "+ gnuplot $script -> $dest/png/"
   gnuplot -e "data='$data'; out='$dest/png'" "$script"
@@ -76,5 +77,10 @@ done
 if want ch09 && [ -d "$data/ch09/ctd3-no-escape" ]; then
   echo "+ gnuplot figures/ch09_figure3.gp (algos: ctd3 ctd3-no-escape) -> $dest/png/"
   gnuplot -e "data='$data'; out='$dest/png'; name='ch09_no_escape'; algos='ctd3 ctd3-no-escape'" figures/ch09_figure3.gp
+fi
+# Chapter 10's Figure 2, the method's diagram, from its Graphviz source.
+if want ch10; then
+  echo "+ dot figures/ch10_figure2.dot -> $dest/png/ch10_figure2.png"
+  dot -Tpng figures/ch10_figure2.dot -o "$dest/png/ch10_figure2.png"
 fi
 echo "figures in $dest/png/"

@@ -12,6 +12,7 @@
 
 #include "10_experiments/runner.hpp"
 #include "io/atomic_file.hpp"
+#include "io/process.hpp"
 #include "stats/robust.hpp"
 
 namespace ch10 {
@@ -79,47 +80,121 @@ nlohmann::json interval_json(const rl::stats::Interval& i) {
   return {{"estimate", i.estimate}, {"low", i.low}, {"high", i.high}};
 }
 
+// One (configuration, variant, task) of the experiment or of one it uses: its complete seeds.
+struct Group {
+  std::string label;  // the variant, "figure3/ctd3" for a used experiment's
+  std::string configuration, task;
+  std::vector<SeedResult> seeds;
+  std::vector<fs::path> dirs;
+};
+
+std::string file_label(std::string label) {
+  std::replace(label.begin(), label.end(), '/', '_');
+  return label;
+}
+
+// The curves of a group: step, the means over seeds, then each seed's online and target means.
+std::string curve_csv(const Group& g) {
+  std::string curve = "step,mean_online,mean_target";
+  for (const auto& s : g.seeds) curve.append(fmt::format(",online_seed{0},target_seed{0}", s.seed));
+  curve.append("\n");
+  std::size_t longest = 0;
+  for (const auto& s : g.seeds) longest = std::max(longest, s.steps.size());
+  for (std::size_t i = 0; i < longest; ++i) {
+    std::int64_t step = 0;
+    double on = 0, tg = 0;
+    int n_on = 0, n_tg = 0;
+    std::string cells;
+    for (const auto& s : g.seeds) {
+      if (i >= s.steps.size()) {
+        cells.append(",,");
+        continue;
+      }
+      step = s.steps[i];
+      on += s.online[i];
+      ++n_on;
+      cells.append(fmt::format(",{}", s.online[i]));
+      if (std::isfinite(s.target[i])) {
+        tg += s.target[i];
+        ++n_tg;
+        cells.append(fmt::format(",{}", s.target[i]));
+      } else {
+        cells.append(",");
+      }
+    }
+    curve.append(fmt::format("{},{},{}{}\n", step, on / n_on, n_tg ? fmt::format("{}", tg / n_tg) : "", cells));
+  }
+  return curve;
+}
+
+// Runs gnuplot on figures/SCRIPT with the variables given; a missing gnuplot is a note, not an error.
+void plot(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars, const fs::path& png) {
+  std::string e;
+  for (const auto& [k, v] : vars) e.append(fmt::format("{}='{}'; ", k, v));
+  e.append(fmt::format("png='{}'", png.string()));
+  const fs::path source = fs::path(RL_SOURCE_DIR);
+  const rl::CommandOutput r = rl::run_command(fmt::format("cd {} && gnuplot -e {} figures/{}", rl::shell_quote(source.string()),
+                                                          rl::shell_quote(e), script));
+  if (r.status != 0) fmt::print("note: {} was not drawn (gnuplot: {})\n", png.string(), r.text.substr(0, r.text.find('\n')));
+}
+
 }  // namespace
 
 int collect(const Experiment& e, const std::string& scale, const fs::path& root) {
   const fs::path sweep = sweep_dir(root, e.name, scale);
-  const fs::path out = sweep / "results";
-  fs::create_directories(out);
+  const fs::path out = fs::absolute(sweep / "results");
+  fs::create_directories(out / "curves");
   const auto runs = plan(e, scale, root);
 
-  // (configuration, task) -> the seeds that are complete, in plan order.
-  std::map<std::pair<std::string, std::string>, std::vector<SeedResult>> groups;
+  // The groups, in plan order: this experiment's, then those of the experiments it uses (on its tasks).
+  std::vector<Group> groups;
   nlohmann::json missing = nlohmann::json::array();
-  for (const auto& run : runs) {
+  std::size_t complete = 0;  // of this experiment's own runs
+  auto add = [&](const Run& run, const std::string& label) {
     if (!fs::exists(run.dir / "summary.json")) {
       missing.push_back(fs::relative(run.dir, root).generic_string());
-      continue;
+      return;
     }
-    groups[{run.configuration + (run.variant == "" ? "" : ""), run.task}].push_back(read_run(run));
+    if (label == run.variant) ++complete;
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.label == label && x.task == run.task; });
+    if (g == groups.end()) g = groups.insert(groups.end(), Group{label, run.configuration, run.task, {}, {}});
+    g->seeds.push_back(read_run(run));
+    g->dirs.push_back(run.dir);
+  };
+  for (const auto& run : runs) add(run, run.variant);
+  for (const auto& use : e.uses) {  // "figure3" or "figure3:ctd3" (one configuration of it)
+    const std::string used = use.substr(0, use.find(':'));
+    const std::string only = use.find(':') == std::string::npos ? "" : use.substr(use.find(':') + 1);
+    const fs::path used_sweep = sweep_dir(root, used, scale);
+    Experiment u = fs::exists(used_sweep / "experiment.toml") ? load_experiment_file(used_sweep / "experiment.toml")
+                                                              : load_experiment(used);
+    u.name = used;
+    for (const auto& run : plan(u, scale, root))
+      if (std::find(e.tasks.begin(), e.tasks.end(), run.task) != e.tasks.end() && (only.empty() || run.configuration == only))
+        add(run, used + "/" + run.variant);
   }
 
   nlohmann::json results = {{"experiment", e.name}, {"scale", scale}, {"runs_planned", runs.size()},
-                            {"runs_complete", runs.size() - missing.size()}, {"missing", missing},
+                            {"runs_complete", complete}, {"missing", missing},
                             {"statistics", {{"bootstrap_resamples", kResamples}, {"bootstrap_seed", kSeed},
                                             {"confidence", 0.95}, {"table1_last_episodes", kLastEpisodes},
                                             {"table1_ddof", kDdof}, {"final", "the mean return of the last evaluation"}}}};
-  std::string final_md = "| configuration | task | seeds | final online, mean [95% CI] | final target, mean [95% CI] | "
+  std::string final_md = "| variant | task | seeds | final online, mean [95% CI] | final target, mean [95% CI] | "
                          "drops online | drops target |\n|---|---|---|---|---|---|---|\n";
-  std::string final_csv = "configuration,task,seeds,final_online,final_online_low,final_online_high,final_target,"
+  std::string final_csv = "variant,task,seeds,final_online,final_online_low,final_online_high,final_target,"
                           "final_target_low,final_target_high,drops_online,drops_target\n";
-  std::string table1_md = "| configuration | task | seeds | max per-seed std, last 100 training episodes (ours) | the paper's | "
+  std::string table1_md = "| variant | task | seeds | max per-seed std, last 100 training episodes (ours) | the paper's | "
                           "mean per-seed std [95% t interval] |\n|---|---|---|---|---|---|\n";
-  std::string table1_csv = "configuration,task,seeds,max_std,paper,mean_std,mean_std_low,mean_std_high\n";
+  std::string table1_csv = "variant,task,seeds,max_std,paper,mean_std,mean_std_low,mean_std_high\n";
   nlohmann::json per_group = nlohmann::json::array();
-  std::map<std::string, std::map<std::string, std::vector<double>>> finals;  // config -> task -> target-or-online finals
-  for (const auto& [key, seeds] : groups) {
-    const auto& [config, task] = key;
-    const double threshold = e.thresholds.at(task);
+  std::map<std::string, std::map<std::string, std::vector<double>>> finals;  // configuration -> task -> finals
+  for (const auto& g : groups) {
+    const double threshold = e.thresholds.count(g.task) ? e.thresholds.at(g.task) : std::nan("");
     std::vector<double> final_on, final_tg;
     rl::stats::Groups train;
     int drops_on = 0, drops_tg = 0;
     nlohmann::json seed_list = nlohmann::json::array();
-    for (const auto& s : seeds) {
+    for (const auto& s : g.seeds) {
       final_on.push_back(s.online.empty() ? std::nan("") : s.online.back());
       final_tg.push_back(s.target.empty() ? std::nan("") : s.target.back());
       train.push_back(s.training_returns.empty() ? std::vector<double>{0.0} : s.training_returns);
@@ -128,7 +203,8 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
       const int d_tg = has_target ? rl::stats::count_drops_after_reaching(s.target, threshold) : 0;
       drops_on += d_on;
       drops_tg += d_tg;
-      seed_list.push_back({{"seed", s.seed}, {"final_online", final_on.back()}, {"final_target", has_target ? nlohmann::json(final_tg.back()) : nlohmann::json()},
+      seed_list.push_back({{"seed", s.seed}, {"final_online", final_on.back()},
+                           {"final_target", has_target ? nlohmann::json(final_tg.back()) : nlohmann::json()},
                            {"best_online", s.online.empty() ? 0.0 : *std::max_element(s.online.begin(), s.online.end())},
                            {"std_last_training_episodes", rl::stats::per_seed_std(train.back(), kLastEpisodes, kDdof)},
                            {"drops_online", d_on}, {"drops_target", d_tg}, {"diverged", s.diverged}});
@@ -138,44 +214,39 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     const auto tg_ci = targets ? rl::stats::bootstrap_mean(final_tg, 0.95, kResamples, kSeed) : rl::stats::Interval{};
     const double max_std = rl::stats::max_over_seeds(train, kLastEpisodes, kDdof);
     const auto std_ci = rl::stats::per_seed_std_interval(train, kLastEpisodes, kDdof, 0.95);
-    const double paper = e.paper_table1.count(config) && e.paper_table1.at(config).count(task)
-                             ? e.paper_table1.at(config).at(task) : std::nan("");
-    finals[config][task] = targets && config.find("ctd3") == 0 ? final_tg : final_on;
-    per_group.push_back({{"configuration", config}, {"task", task}, {"threshold", threshold}, {"seeds", seed_list},
-                         {"final_online", interval_json(on_ci)},
-                         {"final_target", targets ? interval_json(tg_ci) : nlohmann::json()},
-                         {"table1_max_std", max_std}, {"table1_paper", std::isfinite(paper) ? nlohmann::json(paper) : nlohmann::json()},
+    const bool own = g.label.find('/') == std::string::npos;
+    const double paper = own && e.paper_table1.count(g.configuration) && e.paper_table1.at(g.configuration).count(g.task)
+                             ? e.paper_table1.at(g.configuration).at(g.task) : std::nan("");
+    // The actor each algorithm stands for: Conservative TD3's target (the one it trusts), TD3's online.
+    if (own) finals[g.configuration][g.task] = targets && g.configuration.rfind("ctd3", 0) == 0 ? final_tg : final_on;
+    per_group.push_back({{"variant", g.label}, {"configuration", g.configuration}, {"task", g.task},
+                         {"threshold", threshold}, {"seeds", seed_list}, {"final_online", interval_json(on_ci)},
+                         {"final_target", targets ? interval_json(tg_ci) : nlohmann::json()}, {"table1_max_std", max_std},
+                         {"table1_paper", std::isfinite(paper) ? nlohmann::json(paper) : nlohmann::json()},
                          {"mean_std", interval_json(std_ci)}, {"drops_online", drops_on}, {"drops_target", drops_tg}});
-    final_md += fmt::format("| {} | {} | {} | {} [{}, {}] | {} | {} | {} |\n", config, task, seeds.size(), fixed(on_ci.estimate),
-                            fixed(on_ci.low), fixed(on_ci.high),
-                            targets ? fmt::format("{} [{}, {}]", fixed(tg_ci.estimate), fixed(tg_ci.low), fixed(tg_ci.high)) : "-",
-                            drops_on, targets ? std::to_string(drops_tg) : "-");
-    final_csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", config, task, seeds.size(), on_ci.estimate, on_ci.low,
-                             on_ci.high, targets ? fmt::format("{}", tg_ci.estimate) : "", targets ? fmt::format("{}", tg_ci.low) : "",
-                             targets ? fmt::format("{}", tg_ci.high) : "", drops_on, targets ? std::to_string(drops_tg) : "");
-    table1_md += fmt::format("| {} | {} | {} | {} | {} | {} [{}, {}] |\n", config, task, seeds.size(), fixed(max_std, 2),
-                             std::isfinite(paper) ? fixed(paper, 0) : "-", fixed(std_ci.estimate, 2), fixed(std_ci.low, 2),
-                             fixed(std_ci.high, 2));
-    table1_csv += fmt::format("{},{},{},{},{},{},{},{}\n", config, task, seeds.size(), max_std,
-                              std::isfinite(paper) ? fmt::format("{}", paper) : "", std_ci.estimate, std_ci.low, std_ci.high);
-    // The curves: step, then each seed's online and target means.
-    std::string curve = "step";
-    for (const auto& s : seeds) curve += fmt::format(",online_seed{0},target_seed{0}", s.seed);
-    curve += "\n";
-    std::size_t longest = 0;
-    for (const auto& s : seeds) longest = std::max(longest, s.steps.size());
-    for (std::size_t i = 0; i < longest; ++i) {
-      std::int64_t step = 0;  // the step of row i in the longest run
-      for (const auto& s : seeds)
-        if (i < s.steps.size()) step = s.steps[i];
-      curve.append(std::to_string(step));
-      for (const auto& s : seeds)
-        curve += i < s.steps.size() ? fmt::format(",{},{}", s.online[i], std::isfinite(s.target[i]) ? fmt::format("{}", s.target[i]) : "")
-                                    : std::string(",,");
-      curve += "\n";
+    final_md.append(fmt::format("| {} | {} | {} | {} [{}, {}] | {} | {} | {} |\n", g.label, g.task, g.seeds.size(),
+                                fixed(on_ci.estimate), fixed(on_ci.low), fixed(on_ci.high),
+                                targets ? fmt::format("{} [{}, {}]", fixed(tg_ci.estimate), fixed(tg_ci.low), fixed(tg_ci.high)) : "-",
+                                drops_on, targets ? std::to_string(drops_tg) : "-"));
+    final_csv.append(fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", g.label, g.task, g.seeds.size(), on_ci.estimate,
+                                 on_ci.low, on_ci.high, targets ? fmt::format("{}", tg_ci.estimate) : "",
+                                 targets ? fmt::format("{}", tg_ci.low) : "", targets ? fmt::format("{}", tg_ci.high) : "",
+                                 drops_on, targets ? std::to_string(drops_tg) : ""));
+    table1_md.append(fmt::format("| {} | {} | {} | {} | {} | {} [{}, {}] |\n", g.label, g.task, g.seeds.size(),
+                                 fixed(max_std, 2), std::isfinite(paper) ? fixed(paper, 0) : "-", fixed(std_ci.estimate, 2),
+                                 fixed(std_ci.low, 2), fixed(std_ci.high, 2)));
+    table1_csv.append(fmt::format("{},{},{},{},{},{},{},{}\n", g.label, g.task, g.seeds.size(), max_std,
+                                  std::isfinite(paper) ? fmt::format("{}", paper) : "", std_ci.estimate, std_ci.low, std_ci.high));
+    rl::write_file_atomic(out / "curves" / fmt::format("{}_{}.csv", file_label(g.label), g.task), curve_csv(g));
+    // The swap tests of Conservative TD3 (Figure 4a-c): step, seed, each actor's std, the difference of the means.
+    if (fs::exists(g.dirs.front() / "swaps.csv")) {
+      std::string swaps = "step,seed,std_online,std_target,mean_difference\n";
+      for (std::size_t k = 0; k < g.dirs.size(); ++k)
+        for (const auto& row : read_csv(g.dirs[k] / "swaps.csv"))
+          swaps.append(fmt::format("{},{},{},{},{}\n", row.at("step"), g.seeds[k].seed, row.at("std_online"), row.at("std_target"),
+                                   std::stod(row.at("mean_online")) - std::stod(row.at("mean_target"))));
+      rl::write_file_atomic(out / "curves" / fmt::format("swaps_{}_{}.csv", file_label(g.label), g.task), swaps);
     }
-    fs::create_directories(out / "curves");
-    rl::write_file_atomic(out / "curves" / fmt::format("{}_{}.csv", config, task), curve);
   }
   results["groups"] = per_group;
 
@@ -190,12 +261,11 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
         y.push_back(finals["td3"][task]);
         per_task[task] = rl::stats::probability_of_improvement({x.back()}, {y.back()});
       }
-    if (!x.empty()) {
+    if (!x.empty())
       results["probability_of_improvement"] = {
           {"what", "P(final of C-TD3's target actor > final of TD3's online actor), averaged over tasks"},
           {"per_task", per_task},
           {"overall", interval_json(rl::stats::probability_of_improvement_interval(x, y, 0.95, kResamples, kSeed))}};
-    }
   }
 
   rl::write_file_atomic(out / "results.json", results.dump(1) + "\n");
@@ -203,10 +273,41 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
   rl::write_file_atomic(out / "final.csv", final_csv);
   rl::write_file_atomic(out / "table1.md", table1_md);
   rl::write_file_atomic(out / "table1.csv", table1_csv);
-  fmt::print("collected {} of {} runs of {} at scale {} into {}\n", runs.size() - missing.size(), runs.size(), e.name,
-             scale, out.string());
-  if (!missing.empty()) fmt::print("missing ({}): {}{}\n", missing.size(), missing[0].get<std::string>(),
-                                   missing.size() > 1 ? fmt::format(" and {} more (see results.json)", missing.size() - 1) : "");
+
+  // The figures (PNG bytes depend on cairo and the fonts; the numbers above do not).
+  std::vector<std::string> label_list;
+  for (const auto& g : groups)
+    if (std::find(label_list.begin(), label_list.end(), file_label(g.label)) == label_list.end())
+      label_list.push_back(file_label(g.label));
+  const std::string tasks = fmt::format("{}", fmt::join(e.tasks, " ")), labels = fmt::format("{}", fmt::join(label_list, " "));
+  const std::string curves = (out / "curves").string();
+  if (e.name == "ablation") {
+    // Figures 6-11: one per (evaluation frequency, episodes), the four confidences in each.
+    for (const auto& f : e.grid.at(0).values)
+      for (const auto& n : e.grid.at(1).values) {
+        std::string these;
+        for (const auto& c : e.grid.at(2).values)
+          these.append(these.empty() ? "" : " ").append(fmt::format("ctd3-f{}-n{}-c{}", f, n, c));
+        plot("ch10_curves.gp", {{"curves", curves}, {"tasks", tasks}, {"labels", these}, {"actors", "target"},
+                                {"heading", fmt::format("Conservative TD3 on Hopper, a test every {} steps on {} episodes", f, n)}},
+             out / fmt::format("ablation_f{}_n{}.png", f, n));
+      }
+  } else if (e.name == "figure4") {
+    plot("ch10_figure4.gp", {{"curves", curves}, {"labels", labels}}, out / "figure4.png");
+  } else {
+    plot("ch10_curves.gp", {{"curves", curves}, {"tasks", tasks}, {"labels", labels}, {"actors", "reported"},
+                            {"heading", e.title}}, out / (e.name + ".png"));
+    if (e.name == "figure3")
+      plot("ch10_curves.gp", {{"curves", curves}, {"tasks", tasks}, {"labels", labels}, {"actors", "online target"},
+                              {"heading", "Figure 12: the online and the target actor (means over seeds)"}, {"means_only", "1"}},
+           out / "figure12.png");
+  }
+
+  fmt::print("collected {} of {} runs of {} at scale {} into {}\n", complete, runs.size(), e.name, scale,
+             (sweep / "results").string());
+  if (!missing.empty())
+    fmt::print("missing ({}): {}{}\n", missing.size(), missing[0].get<std::string>(),
+               missing.size() > 1 ? fmt::format(" and {} more (see results.json)", missing.size() - 1) : "");
   return 0;
 }
 

@@ -49,7 +49,7 @@ struct Experiment {
   std::string name;   // the file's stem
   std::string title;
   std::string paper;  // which figures and tables of the paper it regenerates
-  std::vector<std::string> uses;  // experiments whose runs its collection also reads
+  std::vector<std::string> uses;  // "EXPERIMENT" or "EXPERIMENT:CONFIGURATION": runs its collection also reads
   std::vector<std::string> tasks;
   std::vector<Configuration> configurations;
   std::vector<GridAxis> grid;

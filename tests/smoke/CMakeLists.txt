@@ -315,9 +315,15 @@ foreach(bad bad_key not_toml bad_executable)
 endforeach()
 rl_smoke(ch10_plan_seed_major RC 0 STDOUT_REGEX "^[^\n]*figure3/smoke/td3/Hopper/td3-2018/seed1\tch07_td3 --task Hopper --seed 1 --total-timesteps 1200 "
          COMMAND ${ch10} plan figure3 --scale smoke --out ${ch10_out})
+set(pngs_figure1 figure1.png)
+set(pngs_figure3 figure3.png figure12.png)
+set(pngs_figure4 figure4.png)
+set(pngs_ablation ablation_f1000_n5.png ablation_f1000_n10.png ablation_f1000_n100.png ablation_f10000_n5.png
+                  ablation_f10000_n10.png ablation_f10000_n100.png)
 foreach(experiment figure1 figure3 figure4 ablation)
   rl_smoke(ch10_${experiment}_smoke RC 0 CLEAN ${ch10_out}/${experiment}
            STDOUT_REGEX "collected ([0-9]+) of \\1 runs of ${experiment} at scale smoke"
+           FOLDER ${ch10_out}/${experiment}/smoke/results FILES results.json final.md table1.md ${pngs_${experiment}}
            COMMAND ${ch10} run ${experiment} --scale smoke --jobs 2 --out ${ch10_out})
   rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "runs: [0-9]+ done; ([0-9]+) of \\1 environment steps \\(100.0%\\)"
            DEPENDS smoke_ch10_${experiment}_smoke COMMAND ${ch10} status ${experiment} --scale smoke --out ${ch10_out})
