@@ -10,7 +10,6 @@ add_library(rl_common STATIC
   io/stop_signal.cpp
   random/rng.cpp
   rl/replay_buffer.cpp
-  stats/robust.cpp
   stats/summary.cpp
   tabular/mdp.cpp
   tabular/mdp_file.cpp

@@ -8,14 +8,14 @@
 # the evaluations. NOTE: the benchmark's rate is its best of 9 short rounds, the loop's an average
 # over the whole run, which biases the first ratio against the loop on a noisy machine; the shares
 # are the cleaner measure of the loop's own overhead. Both programs use the network backend named by
-# BACKEND (eigen, the default, or onednn; passed as --backend). Writes
+# BACKEND (onednn, the default, or eigen; passed as --backend). Writes
 # tools/bench/results/loop_${BACKEND}.txt, so that the two backends' results can be kept side by side.
 #   [BACKEND=eigen|onednn] bash scripts/loop_throughput.sh [ROUNDS] [STEPS]   (defaults 3 and 6000; about 5 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-3}
 steps=${2:-6000}
-backend=${BACKEND:-eigen}
+backend=${BACKEND:-onednn}
 case $backend in
   eigen | onednn) ;;
   *) echo "loop_throughput.sh: BACKEND must be eigen or onednn, not '$backend'" >&2; exit 2 ;;

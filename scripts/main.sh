@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's main command: installs what is missing, builds the optimised preset, and runs the
+# The README's main command: installs what is missing, builds the portable preset, and runs the
 # main job: a short Conservative TD3 against TD3 comparison on InvertedPendulum (2 seeds x 30,000
 # steps per algorithm, two runs at a time), its figure (the paper's Figure 3 panel) and stability
 # table, plus the quick figures of chapters 01-03 and 08. The full-length version of the
@@ -10,10 +10,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup
-cmake --preset release
+# The portable build, as the committed results were made: for x86-64-v4 (AVX-512) where the CPU has
+# it, else x86-64-v3 (then the runs round differently from the committed data; see README.md).
+level=x86-64-v4
+for flag in avx512f avx512bw avx512cd avx512dq avx512vl; do
+  grep -qw "$flag" /proc/cpuinfo || level=x86-64-v3
+done
+cmake --preset portable -DRL_PORTABLE="$level"
 # Only what the main job runs (the test command, scripts/test.sh, builds and runs everything).
-cmake --build --preset release --target ch01_value_iteration ch02_policy_iteration ch03_neural_networks \
+cmake --build --preset portable --target ch01_value_iteration ch02_policy_iteration ch03_neural_networks \
   ch07_td3 ch08_random_walk ch09_conservative_td3
+export RL_BIN=build/portable/bin
 rm -rf runs/main
 mkdir -p runs/main/png
 for chapter in ch01 ch02 ch03 ch08; do bash scripts/figures.sh --only "$chapter" runs/main > /dev/null; done

@@ -36,3 +36,7 @@ rl_exercise_library(08_random_walk SOURCES closed_form.cpp COMMON chapters/08_ra
 rl_exercise_library(09_conservative_td3 SOURCES welch.cpp conservative_step.cpp
   COMMON common/stats/swap_test.cpp chapters/09_conservative_td3/conservative.cpp
   LINK solutions_07_td3 Boost::headers)
+# Chapter 10's statistics (common/stats/robust.hpp): the interquartile mean (10.1) and the
+# stratified bootstrap (10.2) are exercises; the experiments engine is in chapters/10_experiments/.
+find_package(tomlplusplus 3 REQUIRED CONFIG)
+rl_exercise_library(10_experiments SOURCES robust.cpp LINK solutions_05_mujoco_tasks Boost::headers tomlplusplus::tomlplusplus)

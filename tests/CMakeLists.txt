@@ -14,7 +14,8 @@ set_tests_properties(unit PROPERTIES LABELS "unit")
 # The statistics of chapter 10 (common/stats/robust.hpp), against an oracle made once with
 # scipy, numpy and mpmath (tests/data/stats/make_oracle.py); the test itself needs no Python.
 add_executable(test_stats_robust unit/test_stats_robust.cpp)
-target_link_libraries(test_stats_robust PRIVATE rl_doctest_main)
+target_link_libraries(test_stats_robust PRIVATE rl_doctest_main solutions_10_experiments)
+target_include_directories(test_stats_robust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_stats_robust PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_test(NAME unit_stats_robust COMMAND test_stats_robust)
 set_tests_properties(unit_stats_robust PROPERTIES LABELS "unit")
@@ -64,6 +65,11 @@ rl_exercise_tests(ch06 06_ddpg SOURCES exercises/ch06_ddpg.cpp)
 rl_exercise_tests(ch07 07_td3 SOURCES exercises/ch07_td3.cpp)
 rl_exercise_tests(ch08 08_random_walk SOURCES exercises/ch08_random_walk.cpp)
 rl_exercise_tests(ch09 09_conservative_td3 SOURCES exercises/ch09_conservative_td3.cpp)
+rl_exercise_tests(ch10 10_experiments SOURCES exercises/ch10_experiments.cpp)
+foreach(t test_ch10 test_ch10_mine)  # the oracle in tests/data/stats and tests/unit/stats_test.hpp
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${t} PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()
 
 # The exercise system: exercises/ is what solutions/ generates; every shipped exercise fails;
 # every solution passes (the checker itself runs the tests, as a learner would).

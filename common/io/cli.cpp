@@ -299,29 +299,29 @@ void exit_if_dry_run(const Cli& cli, const RunOptions& run) {
 int run_main(const std::string& program, const std::function<int()>& body) {
   tune_malloc();
   fix_blocking();
+  // One line on stderr, "PROGRAM: KIND: MESSAGE", and the code (docs/interfaces.md, "Exit codes").
+  auto report = [&](const char* kind, const std::exception& e, int code) {
+    std::cerr << program << ": " << kind << ": " << e.what() << "\n";
+    return code;
+  };
   try {
     return body();
   } catch (const Exit& e) {
     return e.code;
   } catch (const UsageError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
-    return kExitBadInput;
+    return report("error", e, kExitBadInput);
   } catch (const IoError& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
-    return kExitIo;
+    return report("error", e, kExitIo);
   } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
-    return kExitIo;
+    return report("error", e, kExitIo);
   } catch (const Diverged& e) {
-    std::cerr << program << ": diverged: " << e.what() << "\n";
-    return kExitDiverged;
+    return report("diverged", e, kExitDiverged);
   } catch (const Stopped& e) {
-    std::cerr << program << ": stopped: " << e.what() << "\n";
-    return kExitStopped;
+    return report("stopped", e, kExitStopped);
   } catch (const std::exception& e) {
-    std::cerr << program << ": error: " << e.what() << "\n";
-    return kExitInternal;
+    return report("error", e, kExitInternal);
   }
+}
 }
 
 std::string flag_value(int argc, const char* const* argv, const std::string& name, const std::string& fallback) {

@@ -20,9 +20,11 @@ namespace rl::nn {
 
 enum class Backend { kEigen, kOnednn };
 
-inline constexpr const char* kDefaultBackend = "eigen";
+// The executables' default: oneDNN, the faster one (issue 13; tools/bench/README.md). The process
+// itself starts on Eigen (set_backend changes it), so unit tests run the reference.
+inline constexpr const char* kDefaultBackend = "onednn";
 inline constexpr const char* kBackendHelp =
-    "matrix library of the network layer: eigen (the reference) or onednn (faster; other rounding)";
+    "matrix library of the network layer: onednn (the default, faster) or eigen (the reference; other rounding)";
 
 Backend backend();                         // the process's backend
 void set_backend(Backend b);

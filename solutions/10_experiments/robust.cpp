@@ -1,4 +1,5 @@
-// Robust aggregates, bootstrap intervals and Table 1's stability numbers (see robust.hpp).
+// Robust aggregates, bootstrap intervals and Table 1's stability numbers (common/stats/robust.hpp):
+// chapter 10's statistics. Exercises 10.1 (the interquartile mean) and 10.2 (the stratified bootstrap).
 #include "stats/robust.hpp"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "random/rng.hpp"
 
 namespace rl::stats {
@@ -81,10 +83,14 @@ double mean(std::span<const double> x) {
 
 double interquartile_mean(std::span<const double> x) {
   require_values(x, "interquartile_mean");
+  // EXERCISE 10.1 BEGIN: the interquartile mean, eq. (10.1)
+  // HINT: sort a copy; drop k = floor(n / 4) values from each end (scipy's trim_mean(x, 0.25));
+  // HINT: return mean() of the n - 2k in the middle (for n < 4, k = 0: the plain mean).
   std::vector<double> s(x.begin(), x.end());
   std::sort(s.begin(), s.end());
   const std::size_t k = s.size() / 4;  // floor(0.25 n), as scipy's int(0.25 * n)
   return mean(std::span<const double>(s).subspan(k, s.size() - 2 * k));
+  // EXERCISE 10.1 END
 }
 
 double pooled_interquartile_mean(const Groups& groups) {
@@ -125,6 +131,10 @@ Interval stratified_bootstrap(const Groups& groups, const GroupStatistic& statis
   require_confidence(confidence, "stratified_bootstrap");
   check_resamples(resamples, "stratified_bootstrap");
   Rng rng = Rng::stream(seed, "stratified_bootstrap");
+  // EXERCISE 10.2 BEGIN: the stratified percentile bootstrap, eq. (10.2)
+  // HINT: `resamples` times: fill a copy of `groups` with resample_into(groups, copy, rng) (each
+  // HINT: task's seeds drawn with replacement, the task keeping its size), and keep statistic(copy).
+  // HINT: return percentile_interval(statistic(groups), the kept values, confidence).
   Groups buffer = groups;
   std::vector<double> stats(static_cast<std::size_t>(resamples));
   for (double& s : stats) {
@@ -132,6 +142,7 @@ Interval stratified_bootstrap(const Groups& groups, const GroupStatistic& statis
     s = statistic(buffer);
   }
   return percentile_interval(statistic(groups), std::move(stats), confidence);
+  // EXERCISE 10.2 END
 }
 
 Interval bootstrap_mean(std::span<const double> x, double confidence, int resamples, std::uint64_t seed) {
