@@ -4,7 +4,7 @@
 # (400-300 with batch 100: td3-2018 and ctd3; 256-256 with batch 256: td3-current), one short TD3
 # run, two runs at a time as a sweep runs them, with the default backend:
 #   train    = environment steps / (wall seconds - evaluation seconds)   (act, store, learn)
-#   evaluate = evaluation steps / evaluation seconds                       (both actors, batched)
+#   evaluate = evaluation steps (evaluations.csv's lengths) / evaluation seconds   (both actors, batched)
 # Usage: RL_BIN=build/portable/bin bash scripts/throughput.sh   (STEPS=5000 by default; JOBS=2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,12 +22,13 @@ export -f one
 export bin steps work
 for p in td3-2018 td3-current; do for t in $tasks; do echo "$p $t"; done; done |
   parallel --will-cite -j "$jobs" --colsep ' ' --halt now,fail=1 one {1} {2}
-rate() {  # rate DIR: "TRAIN EVALUATE" from summary.json
-  python3 - "$1/summary.json" << 'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
+rate() {  # rate DIR: "TRAIN EVALUATE" from summary.json and the episode lengths of evaluations.csv
+  python3 - "$1" << 'PY'
+import csv, json, sys
+s = json.load(open(sys.argv[1] + "/summary.json"))
+eval_steps = sum(int(row["length"]) for row in csv.DictReader(open(sys.argv[1] + "/evaluations.csv")))
 print(f"{s['environment_steps'] / (s['wall_seconds'] - s['evaluation_seconds']):.1f}",
-      f"{s['evaluation_steps'] / s['evaluation_seconds']:.1f}")
+      f"{eval_steps / s['evaluation_seconds']:.1f}")
 PY
 }
 revision=$(git rev-parse --short HEAD)$(git diff --quiet || echo "-dirty")

@@ -320,6 +320,7 @@ set(pngs_figure3 figure3.png figure12.png)
 set(pngs_figure4 figure4.png)
 set(pngs_ablation ablation_f1000_n5.png ablation_f1000_n10.png ablation_f1000_n100.png ablation_f10000_n5.png
                   ablation_f10000_n10.png ablation_f10000_n100.png)
+rl_smoke(ch10_estimate RC 0 STDOUT_REGEX "24 runs: [0-9.]+ CPU-hours in all" COMMAND ${ch10} plan figure3 --scale smoke --estimate)
 foreach(experiment figure1 figure3 figure4 ablation)
   rl_smoke(ch10_${experiment}_smoke RC 0 CLEAN ${ch10_out}/${experiment}
            STDOUT_REGEX "collected ([0-9]+) of \\1 runs of ${experiment} at scale smoke"
