@@ -322,7 +322,6 @@ int run_main(const std::string& program, const std::function<int()>& body) {
     return report("error", e, kExitInternal);
   }
 }
-}
 
 std::string flag_value(int argc, const char* const* argv, const std::string& name, const std::string& fallback) {
   std::string value = fallback;
