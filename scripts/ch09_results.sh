@@ -7,8 +7,8 @@
 # Runs go to runs/<algo>/InvertedPendulum/<folder>/seed<k>/, two at a time, and are resumable (run
 # the script again after a kill). Finished runs are copied to figures/data/ch09/<variant>/ and
 # plotted; the stability table (a row per variant folder there) goes to figures/data/ch09/table1.md.
-# A run takes 10-17 minutes here, two at a time: about an hour for ctd3 and td3, 35 minutes for
-# ctd3-no-escape. SEEDS="1 2" and STEPS=30000 give the main job's short version. `--collect-only`
+# A run takes 4-12 minutes here (oneDNN, portable build), two at a time: about 40 minutes for ctd3
+# and td3, 20 for ctd3-no-escape. SEEDS="1 2" and STEPS=30000 give the main job's short version. `--collect-only`
 # copies what has finished and plots, running nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
