@@ -61,7 +61,20 @@ std::vector<Estimate> estimate(const std::vector<Run>& runs, const fs::path& bin
       dry_runs[command] = settings_of(r.text);
     }
     const auto& s = dry_runs[command];
-    const std::string net = network_key(s);
+    // A network the table does not have (a smoke run's 16-16) takes the slowest measured network's
+    // rate on the task: an upper bound for a smaller network.
+    std::string net = network_key(s);
+    if (!table["train"][net][run.task]) {
+      double slowest = 0;
+      if (const toml::table* nets = table["train"].as_table())
+        for (const auto& [key, rates] : *nets) {
+          const auto r = table["train"][key.str()][run.task].value<double>();
+          if (r && (slowest == 0 || *r < slowest)) {
+            slowest = *r;
+            net = std::string(key.str());
+          }
+        }
+    }
     const auto train = table["train"][net][run.task].value<double>();
     const auto eval = table["evaluate"][run.task].value<double>();
     if (!train || !eval)

@@ -7,7 +7,8 @@
 // with evaluations = total_timesteps / eval_freq + 1, actors = 2 with eval_target (else 1) and
 // episodes = max(eval_episodes, report_episodes). Every evaluation episode is counted at the time
 // limit of 1,000 steps, so the estimate is an upper bound; shorter episodes (a falling Hopper)
-// make the runs faster.
+// make the runs faster. A network the table has not measured (a smoke run's) takes the slowest
+// measured network's rate on its task, again an upper bound for a smaller network.
 #pragma once
 
 #include <filesystem>

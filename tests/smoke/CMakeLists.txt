@@ -321,19 +321,24 @@ set(pngs_figure4 figure4.png)
 set(pngs_ablation ablation_f1000_n5.png ablation_f1000_n10.png ablation_f1000_n100.png ablation_f10000_n5.png
                   ablation_f10000_n10.png ablation_f10000_n100.png)
 rl_smoke(ch10_estimate RC 0 STDOUT_REGEX "24 runs: [0-9.]+ CPU-hours in all" COMMAND ${ch10} plan figure3 --scale smoke --estimate)
+set(runs_figure1 4)
+set(runs_figure3 24)
+set(runs_figure4 2)
+set(runs_ablation 48)
 foreach(experiment figure1 figure3 figure4 ablation)
   rl_smoke(ch10_${experiment}_smoke RC 0 CLEAN ${ch10_out}/${experiment}
-           STDOUT_REGEX "collected ([0-9]+) of \\1 runs of ${experiment} at scale smoke"
+           STDOUT_REGEX "collected ${runs_${experiment}} of ${runs_${experiment}} runs of ${experiment} at scale smoke"
            FOLDER ${ch10_out}/${experiment}/smoke/results FILES results.json final.md table1.md ${pngs_${experiment}}
            COMMAND ${ch10} run ${experiment} --scale smoke --jobs 2 --out ${ch10_out})
-  rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "runs: [0-9]+ done; ([0-9]+) of \\1 environment steps \\(100.0%\\)"
+  rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "${runs_${experiment}} runs: ${runs_${experiment}} done; [0-9]+ of [0-9]+ environment steps \\(100.0%\\)"
            DEPENDS smoke_ch10_${experiment}_smoke COMMAND ${ch10} status ${experiment} --scale smoke --out ${ch10_out})
 endforeach()
 set_tests_properties(smoke_ch10_figure4_smoke PROPERTIES DEPENDS smoke_ch10_figure3_smoke)
 add_test(NAME smoke_ch10_slurm_same_results
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_ch10_slurm.sh ${ch10} ${scratch}/ch10_slurm
                  ${ch10_out}/figure3/smoke/results/results.json)
+# One private cluster at a time (each believes it owns every core).
 set_tests_properties(smoke_ch10_slurm_same_results PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 600
-                     DEPENDS smoke_ch10_figure3_smoke)
+                     DEPENDS smoke_ch10_figure3_smoke RESOURCE_LOCK slurm)
 add_test(NAME smoke_slurm_cluster COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_cluster.sh ${scratch}/slurm_cluster)
-set_tests_properties(smoke_slurm_cluster PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(smoke_slurm_cluster PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK slurm)
