@@ -268,6 +268,56 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
           {"overall", interval_json(rl::stats::probability_of_improvement_interval(x, y, 0.95, kResamples, kSeed))}};
   }
 
+  // Across tasks (eqs. (10.1), (10.7)): each run's final score normalised per task (0: the random
+  // policy, 1: the published TD3 at 1M steps), the interquartile mean of all runs with a stratified
+  // bootstrap interval, and the performance profile: the fraction of runs above each tau.
+  std::string aggregate_md;
+  if (!e.normalization_reference.empty()) {
+    std::vector<double> taus;
+    for (int k = 0; k <= 30; ++k) taus.push_back(0.05 * k);
+    std::string profile_csv = "tau";
+    std::vector<std::vector<double>> profiles;
+    nlohmann::json aggregate = nlohmann::json::object();
+    aggregate_md = "| configuration | tasks | runs | IQM of normalised finals [95% stratified bootstrap CI] | mean [95% CI] |\n"
+                   "|---|---|---|---|---|\n";
+    for (const auto& [config, per_task] : finals) {
+      rl::stats::Groups normalized;
+      std::vector<double> all;
+      for (const auto& task : e.tasks) {
+        if (!per_task.count(task)) continue;
+        normalized.push_back(rl::stats::normalize(per_task.at(task), e.normalization_random.at(task),
+                                                  e.normalization_reference.at(task)));
+        all.insert(all.end(), normalized.back().begin(), normalized.back().end());
+      }
+      if (normalized.empty()) continue;
+      const auto iqm = rl::stats::stratified_bootstrap(normalized, rl::stats::pooled_interquartile_mean, 0.95, kResamples, kSeed);
+      const auto mean = rl::stats::stratified_bootstrap(
+          normalized, [](const rl::stats::Groups& g) {
+            std::vector<double> pooled;
+            for (const auto& x : g) pooled.insert(pooled.end(), x.begin(), x.end());
+            return rl::stats::mean(pooled);
+          },
+          0.95, kResamples, kSeed);
+      profiles.push_back(rl::stats::performance_profile(all, taus));
+      profile_csv.append(",").append(config);
+      aggregate[config] = {{"tasks", normalized.size()}, {"runs", all.size()}, {"iqm", interval_json(iqm)},
+                           {"mean", interval_json(mean)}, {"performance_profile", profiles.back()}};
+      aggregate_md.append(fmt::format("| {} | {} | {} | {:.3f} [{:.3f}, {:.3f}] | {:.3f} [{:.3f}, {:.3f}] |\n", config,
+                                      normalized.size(), all.size(), iqm.estimate, iqm.low, iqm.high, mean.estimate,
+                                      mean.low, mean.high));
+    }
+    profile_csv.append("\n");
+    for (std::size_t k = 0; k < taus.size(); ++k) {
+      profile_csv.append(fmt::format("{}", taus[k]));
+      for (const auto& p : profiles) profile_csv.append(fmt::format(",{}", p[k]));
+      profile_csv.append("\n");
+    }
+    results["aggregate"] = {{"normalization", "(final - random policy mean) / (published TD3 at 1M - random policy mean), per task"},
+                            {"taus", taus}, {"configurations", aggregate}};
+    rl::write_file_atomic(out / "aggregate.md", aggregate_md);
+    rl::write_file_atomic(out / "curves" / "performance_profile.csv", profile_csv);
+  }
+
   rl::write_file_atomic(out / "results.json", results.dump(1) + "\n");
   rl::write_file_atomic(out / "final.md", final_md);
   rl::write_file_atomic(out / "final.csv", final_csv);
@@ -297,6 +347,8 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
   } else {
     plot("ch10_curves.gp", {{"curves", curves}, {"tasks", tasks}, {"labels", labels}, {"actors", "reported"},
                             {"heading", e.title}}, out / (e.name + ".png"));
+    if (!e.normalization_reference.empty())
+      plot("ch10_profile.gp", {{"curves", curves}}, out / "performance_profile.png");
     if (e.name == "figure3")
       plot("ch10_curves.gp", {{"curves", curves}, {"tasks", tasks}, {"labels", labels}, {"actors", "online target"},
                               {"heading", "Figure 12: the online and the target actor (means over seeds)"}, {"means_only", "1"}},

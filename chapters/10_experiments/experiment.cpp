@@ -145,7 +145,8 @@ Experiment load_experiment_file(const fs::path& file) {
   } catch (const toml::parse_error& e) {
     throw rl::UsageError(fmt::format("{}:{}: not valid TOML: {}", file.string(), e.source().begin.line, e.description()));
   }
-  r.only(doc, "", {"title", "paper", "uses", "tasks", "configuration", "grid", "thresholds", "paper_table1", "scales"});
+  r.only(doc, "", {"title", "paper", "uses", "tasks", "configuration", "grid", "thresholds", "paper_table1", "normalization",
+                  "scales"});
   Experiment e;
   e.name = file.stem().string();
   e.title = r.text(doc.get("title"), "title");
@@ -203,6 +204,19 @@ Experiment load_experiment_file(const fs::path& file) {
         if (!value.is_number()) r.fail("paper_table1." + std::string(config.str()) + "." + std::string(task.str()), "not a number");
         e.paper_table1[std::string(config.str())][std::string(task.str())] = *value.value<double>();
       }
+
+  if (const toml::node* norm = doc.get("normalization")) {
+    r.only(r.table(norm, "normalization"), "normalization", {"random", "reference"});
+    for (const char* which : {"random", "reference"}) {
+      auto& into = std::string(which) == "random" ? e.normalization_random : e.normalization_reference;
+      const std::string where = std::string("normalization.") + which;
+      for (const auto& t : e.tasks) {
+        const toml::node* v = r.table(norm->as_table()->get(which), where).get(t);
+        if (!v || !v->is_number()) r.fail(where, "no number for task " + t + "; every task needs one");
+        into[t] = *v->value<double>();
+      }
+    }
+  }
 
   const auto& scales = r.table(doc.get("scales"), "scales");
   for (const auto& [key, node] : scales) {

@@ -56,6 +56,7 @@ struct Experiment {
   std::map<std::string, double> thresholds;  // per task
   std::map<std::string, Scale> scales;       // "smoke", "here", "paper"
   std::map<std::string, std::map<std::string, double>> paper_table1;  // configuration -> task -> the paper's value
+  std::map<std::string, double> normalization_random, normalization_reference;  // per task: scores 0 and 1
 };
 
 // One planned run.

@@ -316,7 +316,7 @@ endforeach()
 rl_smoke(ch10_plan_seed_major RC 0 STDOUT_REGEX "^[^\n]*figure3/smoke/td3/Hopper/td3-2018/seed1\tch07_td3 --task Hopper --seed 1 --total-timesteps 1200 "
          COMMAND ${ch10} plan figure3 --scale smoke --out ${ch10_out})
 set(pngs_figure1 figure1.png)
-set(pngs_figure3 figure3.png figure12.png)
+set(pngs_figure3 figure3.png figure12.png performance_profile.png aggregate.md)
 set(pngs_figure4 figure4.png)
 set(pngs_ablation ablation_f1000_n5.png ablation_f1000_n10.png ablation_f1000_n100.png ablation_f10000_n5.png
                   ablation_f10000_n10.png ablation_f10000_n100.png)
