@@ -33,9 +33,32 @@ std::string network_key(const std::map<std::string, std::string>& s) {
   return hidden + "/" + s.at("batch_size");
 }
 
+// The command of a run without its seed and folder: runs that differ only there have the same settings.
+std::string command_without_seed(const Run& run, const fs::path& bin) {
+  std::string command = (bin / run.executable).string();
+  for (std::size_t i = 0; i < run.args.size(); ++i) {
+    if (run.args[i] == "--seed" || run.args[i] == "--out") ++i;  // skip the flag and its value
+    else if (run.args[i] != "--quiet") command.append(" ").append(rl::shell_quote(run.args[i]));
+  }
+  return command;
+}
+
 fs::path table_file() { return fs::path(RL_SOURCE_DIR) / "chapters" / "10_experiments" / "throughput.toml"; }
 
 }  // namespace
+
+std::map<std::string, std::string> dry_run(const Run& run, const fs::path& bin) {
+  static std::map<std::string, std::map<std::string, std::string>> cache;
+  const std::string command = command_without_seed(run, bin);
+  if (!cache.count(command)) {
+    const rl::CommandOutput r = rl::run_command(command + " --out /nonexistent/ch10-dry-run --dry-run");
+    if (r.status != 0)
+      throw rl::UsageError(fmt::format("{} ({}): {}", run.dir.string(), run.executable,
+                                       r.text.substr(0, r.text.find('\n'))));
+    cache[command] = settings_of(r.text);
+  }
+  return cache[command];
+}
 
 std::vector<Estimate> estimate(const std::vector<Run>& runs, const fs::path& bin) {
   const fs::path file = table_file();
@@ -45,22 +68,9 @@ std::vector<Estimate> estimate(const std::vector<Run>& runs, const fs::path& bin
   } catch (const toml::parse_error& e) {
     throw rl::UsageError(fmt::format("{}: {} (run bash scripts/throughput.sh to measure it)", file.string(), e.description()));
   }
-  std::map<std::string, std::map<std::string, std::string>> dry_runs;  // by the command without seed and folder
   std::vector<Estimate> out;
   for (const auto& run : runs) {
-    std::vector<std::string> args;
-    for (std::size_t i = 0; i < run.args.size(); ++i) {
-      if (run.args[i] == "--seed" || run.args[i] == "--out") ++i;  // skip the flag and its value
-      else if (run.args[i] != "--quiet") args.push_back(run.args[i]);
-    }
-    std::string command = (bin / run.executable).string();
-    for (const auto& a : args) command.append(" ").append(rl::shell_quote(a));
-    if (!dry_runs.count(command)) {
-      const rl::CommandOutput r = rl::run_command(command + " --out /nonexistent/ch10-estimate --dry-run");
-      if (r.status != 0) throw rl::UsageError(fmt::format("{}: {}", command, r.text));
-      dry_runs[command] = settings_of(r.text);
-    }
-    const auto& s = dry_runs[command];
+    const auto s = dry_run(run, bin);
     // A network the table does not have (a smoke run's 16-16) takes the slowest measured network's
     // rate on the task: an upper bound for a smaller network.
     std::string net = network_key(s);

@@ -12,11 +12,18 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "10_experiments/experiment.hpp"
 
 namespace ch10 {
+
+// The full settings of a run (its config.toml as `key -> value text`), from `EXECUTABLE ARGS
+// --dry-run` in `bin`, run once per distinct setting list. A setting the executable refuses (a typo
+// in an experiment file) is an rl::UsageError naming the run and the executable's message.
+std::map<std::string, std::string> dry_run(const Run& run, const std::filesystem::path& bin);
 
 struct Estimate {
   double seconds = 0;

@@ -91,7 +91,9 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
     run->add_option("--signal-seconds", slurm.signal_seconds, "slurm: SIGTERM this long before the time limit")
         ->check(CLI::Range(1, 65535))->capture_default_str();
-    run->add_flag("--dry-run", slurm.dry_run, "slurm: write the scripts and print the sbatch commands; submit nothing");
+    run->add_flag("--dry-run", slurm.dry_run,
+                  "check every run's settings and print what would run (slurm: also write the scripts and print the sbatch "
+                  "commands); run and submit nothing");
 
     Common status_c;
     CLI::App* status = app.add_subcommand("status", "each run: done, diverged, running, stopped, failed, interrupted or pending");
@@ -140,6 +142,14 @@ int main(int argc, char** argv) {
       const auto sweep = ch10::sweep_dir(run_c.root, run_c.experiment, run_c.scale);
       const auto e = experiment_for(run_c.experiment, sweep);
       const auto runs = ch10::plan(e, run_c.scale, run_c.root);
+      // Every setting checked by the executables themselves before anything runs or is written.
+      for (const auto& r : runs) ch10::dry_run(r, own_folder());
+      if (backend == "local" && slurm.dry_run) {
+        for (const auto& r : runs)
+          if (!fs::exists(r.dir / "summary.json")) fmt::print("{}\t{}\n", r.dir.string(), r.command());
+        fmt::print("(dry run: the runs above would run; nothing was written)\n");
+        return 0;
+      }
       ch10::freeze(runs, run_c.root, sweep, own_folder());
       if (!fs::exists(sweep / "experiment.toml"))
         fs::copy_file(ch10::experiments_dir() / (run_c.experiment + ".toml"), sweep / "experiment.toml");

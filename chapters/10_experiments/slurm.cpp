@@ -74,7 +74,8 @@ exec {3} collect {0} --scale {1} --out {4}
   const std::string limit = o.max_parallel > 0 ? fmt::format("%{}", o.max_parallel) : "";
   const std::string submit_array = sbatch_command(o, fmt::format(" --array=0-{}{}", runs - 1, limit), dir / "array.sbatch");
   if (o.dry_run) {
-    fmt::print("{}\n{}\n", submit_array, sbatch_command(o, " --dependency=afterok:ARRAY_JOB_ID", dir / "collect.sbatch"));
+    fmt::print("{}\n{}\n", submit_array,
+               sbatch_command(o, " --kill-on-invalid-dep=yes --dependency=afterok:ARRAY_JOB_ID", dir / "collect.sbatch"));
     fmt::print("(dry run: scripts written to {}; nothing submitted)\n", dir.string());
     return 0;
   }
@@ -84,7 +85,10 @@ exec {3} collect {0} --scale {1} --out {4}
     fmt::print(stderr, "ch10_experiments: error: sbatch failed ({}): {}", a.status, a.text);
     return a.status ? a.status : 1;
   }
-  const rl::CommandOutput c = rl::run_command(sbatch_command(o, " --dependency=afterok:" + array_id, dir / "collect.sbatch"));
+  // --kill-on-invalid-dep: if a task fails for good, the collect job is cancelled instead of waiting
+  // forever (collect the partial sweep by hand; `status` says which run failed).
+  const rl::CommandOutput c = rl::run_command(
+      sbatch_command(o, " --kill-on-invalid-dep=yes --dependency=afterok:" + array_id, dir / "collect.sbatch"));
   const std::string collect_id = job_id(c.text);
   if (c.status != 0 || collect_id.empty()) {
     fmt::print(stderr, "ch10_experiments: error: sbatch of the collect job failed ({}): {}", c.status, c.text);

@@ -313,6 +313,11 @@ foreach(bad bad_key not_toml bad_executable)
   rl_smoke(ch10_malformed_${bad} RC 2 ONE_LINE STDERR_REGEX "${regex_${bad}}"
            COMMAND ${CMAKE_COMMAND} -E env RL_EXPERIMENTS=${CMAKE_SOURCE_DIR}/tests/data/ch10 ${ch10} plan ${bad} --scale smoke)
 endforeach()
+rl_smoke(ch10_typo_in_a_setting RC 2 ONE_LINE STDERR_REGEX "typo_setting/smoke/td3/Hopper/td3-2018/seed1 \\(ch07_td3\\): .*--polcy-noise"
+         ABSENT ${ch10_out}/typo_setting
+         COMMAND ${CMAKE_COMMAND} -E env RL_EXPERIMENTS=${CMAKE_SOURCE_DIR}/tests/data/ch10 ${ch10} run typo_setting --scale smoke --out ${ch10_out})
+rl_smoke(ch10_local_dry_run RC 0 STDOUT_REGEX "dry run: the runs above would run; nothing was written" ABSENT ${ch10_out}/dry/figure1
+         COMMAND ${ch10} run figure1 --scale smoke --dry-run --out ${ch10_out}/dry)
 rl_smoke(ch10_plan_seed_major RC 0 STDOUT_REGEX "^[^\n]*figure3/smoke/td3/Hopper/td3-2018/seed1\tch07_td3 --task Hopper --seed 1 --total-timesteps 1200 "
          COMMAND ${ch10} plan figure3 --scale smoke --out ${ch10_out})
 set(pngs_figure1 figure1.png)
