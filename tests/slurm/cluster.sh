@@ -310,7 +310,7 @@ _slurm_cluster_write_conf() {
 # Written by tests/slurm/cluster.sh for a private one-node test cluster;
 # tests/slurm/README.md says why each line is here.
 ClusterName=$SLURM_CLUSTER_NAME
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$SLURM_CLUSTER_CTLD_PORT
 SlurmdPort=$SLURM_CLUSTER_SLURMD_PORT
 SlurmUser=root
