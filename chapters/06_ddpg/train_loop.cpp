@@ -405,7 +405,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       start_episode();
     }
     // (evaluate)
-    if (step % cfg.eval_freq == 0) evaluate();
+    if (step % cfg.eval_freq == 0 && diverged.empty()) evaluate();  // a diverged actor is not evaluated
     progress.update(static_cast<std::uint64_t>(step), last_online_mean);
     // (checkpoint)
     if (step % cfg.checkpoint_freq == 0 && budget_used() < cfg.total_timesteps) write_checkpoint();
