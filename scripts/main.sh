@@ -12,11 +12,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup
 # The portable build, as the committed results were made: for x86-64-v4 (AVX-512) where the CPU has
 # it, else x86-64-v3 (then the runs round differently from the committed data; see README.md).
-level=x86-64-v4
-for flag in avx512f avx512bw avx512cd avx512dq avx512vl; do
-  grep -qw "$flag" /proc/cpuinfo || level=x86-64-v3
-done
-cmake --preset portable -DRL_PORTABLE="$level"
+cmake --preset portable -DRL_PORTABLE="$(bash scripts/portable_level.sh)"
 # Only what the main job runs (the test command, scripts/test.sh, builds and runs everything).
 cmake --build --preset portable --target ch01_value_iteration ch02_policy_iteration ch03_neural_networks \
   ch07_td3 ch08_random_walk ch09_conservative_td3

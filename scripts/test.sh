@@ -7,11 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup
-level=x86-64-v4
-for flag in avx512f avx512bw avx512cd avx512dq avx512vl; do
-  grep -qw "$flag" /proc/cpuinfo || level=x86-64-v3
-done
-cmake --preset ci -DRL_PORTABLE="$level"
+cmake --preset ci -DRL_PORTABLE="$(bash scripts/portable_level.sh)"
 cmake --build --preset ci
 ctest --preset ci
 cmake --preset ci-debug
