@@ -65,18 +65,18 @@ int main(int argc, char** argv) {
 
     CLI::App* list = app.add_subcommand("list", "the experiments and what each produces");
 
-    Common plan_c;
+    Common c;  // EXPERIMENT, --scale and --out: every subcommand but list has them (one is parsed)
+
     bool estimate = false;
     CLI::App* plan = app.add_subcommand("plan", "one line per run: RUN_DIR<TAB>COMMAND, seed-major");
-    add_common(plan, plan_c);
+    add_common(plan, c);
     plan->add_flag("--estimate", estimate, "CPU-hours per run and in total, from the measured throughput table");
 
-    Common run_c;
     std::string backend = "local";
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     ch10::SlurmOptions slurm;
     CLI::App* run = app.add_subcommand("run", "run the unfinished runs here (local) or submit them as a job array (slurm)");
-    add_common(run, run_c);
+    add_common(run, c);
     run->add_option("--backend", backend, "local (this machine) or slurm (sbatch)")->check(CLI::IsMember({"local", "slurm"}))
         ->capture_default_str();
     run->add_option("--jobs", jobs, "local: runs at a time (default: the number of cores)")->check(CLI::Range(1, 1024))
@@ -95,18 +95,15 @@ int main(int argc, char** argv) {
                   "check every run's settings and print what would run (slurm: also write the scripts and print the sbatch "
                   "commands); run and submit nothing");
 
-    Common status_c;
     CLI::App* status = app.add_subcommand("status", "each run: done, diverged, running, stopped, failed, interrupted or pending");
-    add_common(status, status_c);
+    add_common(status, c);
 
-    Common collect_c;
     CLI::App* collect = app.add_subcommand("collect", "the experiment's tables, figures and results.json from its runs");
-    add_common(collect, collect_c);
+    add_common(collect, c);
 
-    Common exec_c;
     std::size_t index = 0;
     CLI::App* exec = app.add_subcommand("exec", "run line INDEX of a frozen plan (what a Slurm array task calls)");
-    add_common(exec, exec_c);
+    add_common(exec, c);
     exec->add_option("--index", index, "the plan's line, from 0")->required();
 
     try {
@@ -130,53 +127,38 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (*plan) {
-      const auto sweep = ch10::sweep_dir(plan_c.root, plan_c.experiment, plan_c.scale);
-      const auto e = experiment_for(plan_c.experiment, sweep);
-      const auto runs = ch10::plan(e, plan_c.scale, plan_c.root);
-      if (estimate) return ch10::print_estimate(runs, own_folder());
-      for (const auto& r : runs) fmt::print("{}\t{}\n", r.dir.string(), r.command());
-      return 0;
-    }
-    if (*run) {
-      const auto sweep = ch10::sweep_dir(run_c.root, run_c.experiment, run_c.scale);
-      const auto e = experiment_for(run_c.experiment, sweep);
-      const auto runs = ch10::plan(e, run_c.scale, run_c.root);
-      // Every setting checked by the executables themselves before anything runs or is written.
-      for (const auto& r : runs) ch10::dry_run(r, own_folder());
-      if (backend == "local" && slurm.dry_run) {
-        for (const auto& r : runs)
-          if (!fs::exists(r.dir / "summary.json")) fmt::print("{}\t{}\n", r.dir.string(), r.command());
-        fmt::print("(dry run: the runs above would run; nothing was written)\n");
-        return 0;
-      }
-      ch10::freeze(runs, run_c.root, sweep, own_folder());
-      if (!fs::exists(sweep / "experiment.toml"))
-        fs::copy_file(ch10::experiments_dir() / (run_c.experiment + ".toml"), sweep / "experiment.toml");
-      if (backend == "slurm") return ch10::submit_slurm(run_c.experiment, run_c.scale, runs.size(), run_c.root, sweep, slurm);
-      const int code = ch10::run_local(runs, run_c.root, sweep, jobs);
-      if (code == rl::kExitFinished) return ch10::collect(e, run_c.scale, run_c.root);
-      return code;
-    }
-    if (*status) {
-      const auto sweep = ch10::sweep_dir(status_c.root, status_c.experiment, status_c.scale);
-      const auto e = experiment_for(status_c.experiment, sweep);
-      return ch10::print_status(ch10::plan(e, status_c.scale, status_c.root), sweep);
-    }
-    if (*collect) {
-      const auto sweep = ch10::sweep_dir(collect_c.root, collect_c.experiment, collect_c.scale);
-      return ch10::collect(experiment_for(collect_c.experiment, sweep), collect_c.scale, collect_c.root);
-    }
+    const auto sweep = ch10::sweep_dir(c.root, c.experiment, c.scale);
     if (*exec) {
-      const auto sweep = ch10::sweep_dir(exec_c.root, exec_c.experiment, exec_c.scale);
       const auto runs = ch10::read_frozen_plan(sweep);
       if (index >= runs.size())
         throw rl::UsageError(fmt::format("--index {}: the plan has {} runs; allowed: 0 to {}", index, runs.size(),
                                          runs.size() - 1));
-      const int code = ch10::exec_one(runs[index], exec_c.root, sweep, true);
+      const int code = ch10::exec_one(runs[index], c.root, sweep, true);
       // A diverged run is complete: a result, not a failure (the collect job must still run).
       return code == rl::kExitDiverged ? rl::kExitFinished : code;
     }
-    return 0;
+    const auto e = experiment_for(c.experiment, sweep);
+    if (*collect) return ch10::collect(e, c.scale, c.root);
+    const auto runs = ch10::plan(e, c.scale, c.root);
+    if (*status) return ch10::print_status(runs, sweep);
+    if (*plan) {
+      if (estimate) return ch10::print_estimate(runs, own_folder());
+      for (const auto& r : runs) fmt::print("{}\t{}\n", r.dir.string(), r.command());
+      return 0;
+    }
+    // run: every setting checked by the executables themselves before anything runs or is written.
+    for (const auto& r : runs) ch10::dry_run(r, own_folder());
+    if (backend == "local" && slurm.dry_run) {
+      for (const auto& r : runs)
+        if (!fs::exists(r.dir / "summary.json")) fmt::print("{}\t{}\n", r.dir.string(), r.command());
+      fmt::print("(dry run: the runs above would run; nothing was written)\n");
+      return 0;
+    }
+    ch10::freeze(runs, c.root, sweep, own_folder());
+    if (!fs::exists(sweep / "experiment.toml"))
+      fs::copy_file(ch10::experiments_dir() / (c.experiment + ".toml"), sweep / "experiment.toml");
+    if (backend == "slurm") return ch10::submit_slurm(c.experiment, c.scale, runs.size(), c.root, sweep, slurm);
+    const int code = ch10::run_local(runs, c.root, sweep, jobs);
+    return code == rl::kExitFinished ? ch10::collect(e, c.scale, c.root) : code;
   });
 }
