@@ -89,24 +89,7 @@ void check_loop_config(const LoopConfig& cfg) {
 
 namespace {
 
-// The latest complete checkpoint folder (checkpoints/step_<N>), or empty.
-fs::path latest_checkpoint(const fs::path& dir, std::int64_t& step) {
-  fs::path best;
-  step = -1;
-  if (!fs::is_directory(dir)) return best;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("step_", 0) != 0 || !fs::exists(entry.path() / "state.bin")) continue;
-    const std::int64_t n = std::strtoll(name.c_str() + 5, nullptr, 10);
-    if (n > step) {
-      step = n;
-      best = entry.path();
-    }
-  }
-  return best;
-}
-
-// For tests: RL_TEST_CRASH_IN_CHECKPOINT=k ends the process in the middle of writing the k-th
+// For tests: RL_TEST_CRASH_IN_CHECKPOINT=k kills the process (SIGKILL) in the middle of writing the k-th
 // checkpoint of this process (after its state file, before the folder is complete).
 int crash_in_checkpoint() {
   const char* v = std::getenv("RL_TEST_CRASH_IN_CHECKPOINT");
@@ -246,7 +229,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   bool resumed = false;
   if (folder.resumed()) {
     std::int64_t saved_step = -1;
-    const fs::path latest = latest_checkpoint(checkpoint_dir, saved_step);
+    const fs::path latest = rl::latest_checkpoint(checkpoint_dir, saved_step);
     if (!latest.empty()) {
       state.load(latest / "state.bin");
       buffer.restore_extent(buffer_size, buffer_next);

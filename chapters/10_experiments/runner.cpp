@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/build_info.hpp"
+#include "io/run_folder.hpp"
 
 namespace ch10 {
 namespace fs = std::filesystem;
@@ -137,16 +138,6 @@ pid_t wait_any(int& status) {
   const pid_t pid = ::waitpid(-1, &status, 0);
   if (pid < 0 && errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
   return pid;
-}
-
-std::int64_t checkpoint_step(const fs::path& dir) {
-  std::int64_t best = -1;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir / "checkpoints", ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("step_", 0) == 0) best = std::max<std::int64_t>(best, std::atoll(name.c_str() + 5));
-  }
-  return best;
 }
 
 std::string last_line(const fs::path& file) {
@@ -306,7 +297,8 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
 
 RunState run_state(const Run& run, const fs::path& sweep) {
   RunState s;
-  const std::int64_t step = checkpoint_step(run.dir);
+  std::int64_t step = -1;
+  rl::latest_checkpoint(run.dir / "checkpoints", step);
   const std::string at = step >= 0 ? fmt::format("checkpoint at step {}", step) : "no checkpoint yet";
   s.steps_done = std::max<std::int64_t>(step, 0);
   if (fs::exists(run.dir / "summary.json")) {
