@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "10_experiments/claims.hpp"
 #include "10_experiments/runner.hpp"
 #include "io/atomic_file.hpp"
 #include "io/process.hpp"
@@ -19,8 +20,7 @@ namespace ch10 {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kResamples = 10000;    // bootstrap resamples
-constexpr std::uint64_t kSeed = 1;   // the bootstrap's seed: collections are reproducible
+constexpr std::uint64_t kSeed = kBootstrapSeed;
 constexpr std::size_t kLastEpisodes = 100;  // Table 1: the last 100 training episodes
 constexpr int kDdof = 0;             // numpy's std, as the paper's code computes it
 
@@ -52,11 +52,15 @@ struct SeedResult {
   std::vector<double> online, target;         // the mean return of each evaluation
   std::vector<double> training_returns;       // episodes.csv, in order
   bool diverged = false;
+  bool failed = false;                        // (10.9): the best online evaluation never above the failure level
+  std::int64_t last_swap = -1;                // swaps.csv: the step of the last swap (-1: none or no file)
+  std::int64_t total_timesteps = 0;
 };
 
-SeedResult read_run(const Run& run) {
+SeedResult read_run(const Run& run, double failure_level) {
   SeedResult r;
   r.seed = run.seed;
+  r.total_timesteps = run.total_timesteps;
   std::map<std::int64_t, std::pair<double, int>> on, tg;
   for (const auto& row : read_csv(run.dir / "evaluations.csv")) {
     auto& m = row.at("actor") == "target" ? tg : on;
@@ -71,6 +75,10 @@ SeedResult read_run(const Run& run) {
   }
   for (const auto& row : read_csv(run.dir / "episodes.csv")) r.training_returns.push_back(std::stod(row.at("return")));
   r.diverged = nlohmann::json::parse(rl::read_file(run.dir / "summary.json")).contains("diverged");
+  r.failed = r.online.empty() || *std::max_element(r.online.begin(), r.online.end()) <= failure_level;
+  if (fs::exists(run.dir / "swaps.csv"))
+    for (const auto& row : read_csv(run.dir / "swaps.csv"))
+      if (row.at("swap") == "1") r.last_swap = std::stoll(row.at("step"));
   return r;
 }
 
@@ -158,7 +166,7 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     if (label == run.variant) ++complete;
     auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.label == label && x.task == run.task; });
     if (g == groups.end()) g = groups.insert(groups.end(), Group{label, run.configuration, run.task, {}, {}});
-    g->seeds.push_back(read_run(run));
+    g->seeds.push_back(read_run(run, e.failure_level(run.task)));
     g->dirs.push_back(run.dir);
   };
   for (const auto& run : runs) add(run, run.variant);
@@ -177,22 +185,27 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
   nlohmann::json results = {{"experiment", e.name}, {"scale", scale}, {"runs_planned", runs.size()},
                             {"runs_complete", complete}, {"missing", missing},
                             {"statistics", {{"bootstrap_resamples", kResamples}, {"bootstrap_seed", kSeed},
-                                            {"confidence", 0.95}, {"table1_last_episodes", kLastEpisodes},
+                                            {"confidence", kConfidence}, {"table1_last_episodes", kLastEpisodes},
                                             {"table1_ddof", kDdof}, {"final", "the mean return of the last evaluation"}}}};
-  std::string final_md = "| variant | task | seeds | final online, mean [95% CI] | final target, mean [95% CI] | "
-                         "drops online | drops target |\n|---|---|---|---|---|---|---|\n";
-  std::string final_csv = "variant,task,seeds,final_online,final_online_low,final_online_high,final_target,"
+  std::string final_md = "| variant | task | seeds | failed (10.9) | final online, mean [95% CI] | final target, mean [95% CI] | "
+                         "drops online | drops target |\n|---|---|---|---|---|---|---|---|\n";
+  std::string final_csv = "variant,task,seeds,failed,final_online,final_online_low,final_online_high,final_target,"
                           "final_target_low,final_target_high,drops_online,drops_target\n";
   std::string table1_md = "| variant | task | seeds | max per-seed std, last 100 training episodes (ours) | the paper's | "
                           "mean per-seed std [95% t interval] |\n|---|---|---|---|---|---|\n";
   std::string table1_csv = "variant,task,seeds,max_std,paper,mean_std,mean_std_low,mean_std_high\n";
   nlohmann::json per_group = nlohmann::json::array();
-  std::map<std::string, std::map<std::string, std::vector<double>>> finals;  // configuration -> task -> finals
-  for (const auto& g : groups) {
+  // configuration -> task -> the finals of the actor it stands for; all seeds, and without failed seeds
+  std::map<std::string, std::map<std::string, std::vector<double>>> finals, finals_ok;
+  Facts facts;  // for the claims: every seed
+  // One group's rows: over all its seeds, or (`without_failed`) over those that did not fail.
+  auto summarize = [&](const Group& g, bool without_failed) {
+    const std::string label = without_failed ? g.label + " (without failed)" : g.label;
     const double threshold = e.thresholds.count(g.task) ? e.thresholds.at(g.task) : std::nan("");
     std::vector<double> final_on, final_tg;
     rl::stats::Groups train;
-    int drops_on = 0, drops_tg = 0;
+    int drops_on = 0, drops_tg = 0, failed = 0;
+    std::string failed_seeds;
     nlohmann::json seed_list = nlohmann::json::array();
     for (const auto& s : g.seeds) {
       final_on.push_back(s.online.empty() ? std::nan("") : s.online.back());
@@ -203,40 +216,64 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
       const int d_tg = has_target ? rl::stats::count_drops_after_reaching(s.target, threshold) : 0;
       drops_on += d_on;
       drops_tg += d_tg;
+      if (s.failed) failed_seeds.append(failed_seeds.empty() ? "" : " ").append(std::to_string(s.seed));
+      failed += s.failed;
       seed_list.push_back({{"seed", s.seed}, {"final_online", final_on.back()},
                            {"final_target", has_target ? nlohmann::json(final_tg.back()) : nlohmann::json()},
                            {"best_online", s.online.empty() ? 0.0 : *std::max_element(s.online.begin(), s.online.end())},
                            {"std_last_training_episodes", rl::stats::per_seed_std(train.back(), kLastEpisodes, kDdof)},
-                           {"drops_online", d_on}, {"drops_target", d_tg}, {"diverged", s.diverged}});
+                           {"drops_online", d_on}, {"drops_target", d_tg}, {"diverged", s.diverged}, {"failed", s.failed},
+                           {"last_swap", s.last_swap >= 0 ? nlohmann::json(s.last_swap) : nlohmann::json()}});
     }
-    const auto on_ci = rl::stats::bootstrap_mean(final_on, 0.95, kResamples, kSeed);
+    const auto on_ci = rl::stats::bootstrap_mean(final_on, kConfidence, kResamples, kSeed);
     const bool targets = std::all_of(final_tg.begin(), final_tg.end(), [](double v) { return std::isfinite(v); });
-    const auto tg_ci = targets ? rl::stats::bootstrap_mean(final_tg, 0.95, kResamples, kSeed) : rl::stats::Interval{};
+    const auto tg_ci = targets ? rl::stats::bootstrap_mean(final_tg, kConfidence, kResamples, kSeed) : rl::stats::Interval{};
     const double max_std = rl::stats::max_over_seeds(train, kLastEpisodes, kDdof);
-    const auto std_ci = rl::stats::per_seed_std_interval(train, kLastEpisodes, kDdof, 0.95);
+    const auto std_ci = rl::stats::per_seed_std_interval(train, kLastEpisodes, kDdof, kConfidence);
     const bool own = g.label.find('/') == std::string::npos;
     const double paper = own && e.paper_table1.count(g.configuration) && e.paper_table1.at(g.configuration).count(g.task)
                              ? e.paper_table1.at(g.configuration).at(g.task) : std::nan("");
     // The actor each algorithm stands for: Conservative TD3's target (the one it trusts), TD3's online.
-    if (own) finals[g.configuration][g.task] = targets && g.configuration.rfind("ctd3", 0) == 0 ? final_tg : final_on;
+    const bool reports_target = targets && g.configuration.rfind("ctd3", 0) == 0;
+    if (own) (without_failed ? finals_ok : finals)[g.configuration][g.task] = reports_target ? final_tg : final_on;
+    if (!without_failed)
+      for (std::size_t k = 0; k < g.seeds.size(); ++k) {
+        const auto& s = g.seeds[k];
+        facts[g.label][g.task].push_back(SeedFacts{s.seed, reports_target ? s.target : s.online,
+                                                   rl::stats::per_seed_std(train[k], kLastEpisodes, kDdof), s.failed,
+                                                   s.last_swap, s.total_timesteps});
+      }
     per_group.push_back({{"variant", g.label}, {"configuration", g.configuration}, {"task", g.task},
-                         {"threshold", threshold}, {"seeds", seed_list}, {"final_online", interval_json(on_ci)},
+                         {"seeds_included", without_failed ? "without failed" : "all"}, {"threshold", threshold},
+                         {"failure_level", e.failure_level(g.task)}, {"failed", failed}, {"seeds", seed_list},
+                         {"final_online", interval_json(on_ci)},
                          {"final_target", targets ? interval_json(tg_ci) : nlohmann::json()}, {"table1_max_std", max_std},
                          {"table1_paper", std::isfinite(paper) ? nlohmann::json(paper) : nlohmann::json()},
                          {"mean_std", interval_json(std_ci)}, {"drops_online", drops_on}, {"drops_target", drops_tg}});
-    final_md.append(fmt::format("| {} | {} | {} | {} [{}, {}] | {} | {} | {} |\n", g.label, g.task, g.seeds.size(),
+    final_md.append(fmt::format("| {} | {} | {} | {} | {} [{}, {}] | {} | {} | {} |\n", label, g.task, g.seeds.size(),
+                                failed ? fmt::format("{} (seed {})", failed, failed_seeds) : "0",
                                 fixed(on_ci.estimate), fixed(on_ci.low), fixed(on_ci.high),
                                 targets ? fmt::format("{} [{}, {}]", fixed(tg_ci.estimate), fixed(tg_ci.low), fixed(tg_ci.high)) : "-",
                                 drops_on, targets ? std::to_string(drops_tg) : "-"));
-    final_csv.append(fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", g.label, g.task, g.seeds.size(), on_ci.estimate,
+    final_csv.append(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", label, g.task, g.seeds.size(), failed, on_ci.estimate,
                                  on_ci.low, on_ci.high, targets ? fmt::format("{}", tg_ci.estimate) : "",
                                  targets ? fmt::format("{}", tg_ci.low) : "", targets ? fmt::format("{}", tg_ci.high) : "",
                                  drops_on, targets ? std::to_string(drops_tg) : ""));
-    table1_md.append(fmt::format("| {} | {} | {} | {} | {} | {} [{}, {}] |\n", g.label, g.task, g.seeds.size(),
+    table1_md.append(fmt::format("| {} | {} | {} | {} | {} | {} [{}, {}] |\n", label, g.task, g.seeds.size(),
                                  fixed(max_std, 2), std::isfinite(paper) ? fixed(paper, 0) : "-", fixed(std_ci.estimate, 2),
                                  fixed(std_ci.low, 2), fixed(std_ci.high, 2)));
-    table1_csv.append(fmt::format("{},{},{},{},{},{},{},{}\n", g.label, g.task, g.seeds.size(), max_std,
+    table1_csv.append(fmt::format("{},{},{},{},{},{},{},{}\n", label, g.task, g.seeds.size(), max_std,
                                   std::isfinite(paper) ? fmt::format("{}", paper) : "", std_ci.estimate, std_ci.low, std_ci.high));
+  };
+  for (const auto& g : groups) {
+    summarize(g, false);
+    Group ok{g.label, g.configuration, g.task, {}, {}};
+    for (std::size_t k = 0; k < g.seeds.size(); ++k)
+      if (!g.seeds[k].failed) {
+        ok.seeds.push_back(g.seeds[k]);
+        ok.dirs.push_back(g.dirs[k]);
+      }
+    if (!ok.seeds.empty() && ok.seeds.size() < g.seeds.size()) summarize(ok, true);
     rl::write_file_atomic(out / "curves" / fmt::format("{}_{}.csv", file_label(g.label), g.task), curve_csv(g));
     // The swap tests of Conservative TD3 (Figure 4a-c): step, seed, each actor's std, the difference of the means.
     if (fs::exists(g.dirs.front() / "swaps.csv")) {
@@ -251,21 +288,35 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
   results["groups"] = per_group;
 
   // The probability that Conservative TD3 (its target actor) ends above TD3 (its online actor),
-  // per task and over the tasks that have both, with a stratified bootstrap interval.
-  if (finals.count("ctd3") && finals.count("td3")) {
+  // per task and over the tasks that have both, with a stratified bootstrap interval; over all
+  // seeds, and without the failed ones (a task where one side has none left is left out).
+  auto improvement = [&](std::map<std::string, std::map<std::string, std::vector<double>>>& f) -> nlohmann::json {
+    if (!finals.count("ctd3") || !finals.count("td3")) return nullptr;
     rl::stats::Groups x, y;
     nlohmann::json per_task = nlohmann::json::object();
-    for (const auto& task : e.tasks)
-      if (finals["ctd3"].count(task) && finals["td3"].count(task)) {
-        x.push_back(finals["ctd3"][task]);
-        y.push_back(finals["td3"][task]);
-        per_task[task] = rl::stats::probability_of_improvement({x.back()}, {y.back()});
-      }
-    if (!x.empty())
-      results["probability_of_improvement"] = {
-          {"what", "P(final of C-TD3's target actor > final of TD3's online actor), averaged over tasks"},
-          {"per_task", per_task},
-          {"overall", interval_json(rl::stats::probability_of_improvement_interval(x, y, 0.95, kResamples, kSeed))}};
+    for (const auto& task : e.tasks) {
+      const auto* xs = f["ctd3"].count(task) ? &f["ctd3"][task] : (finals["ctd3"].count(task) ? &finals["ctd3"][task] : nullptr);
+      const auto* ys = f["td3"].count(task) ? &f["td3"][task] : (finals["td3"].count(task) ? &finals["td3"][task] : nullptr);
+      if (!xs || !ys) continue;
+      x.push_back(*xs);
+      y.push_back(*ys);
+      per_task[task] = rl::stats::probability_of_improvement({x.back()}, {y.back()});
+    }
+    if (x.empty()) return nullptr;
+    return {{"what", "P(final of C-TD3's target actor > final of TD3's online actor), averaged over tasks"},
+            {"per_task", per_task},
+            {"overall", interval_json(rl::stats::probability_of_improvement_interval(x, y, kConfidence, kResamples, kSeed))}};
+  };
+  if (auto p = improvement(finals); !p.is_null()) results["probability_of_improvement"] = p;
+  // Without failed seeds: a task with no failed seed keeps all of its seeds.
+  if (!finals_ok.empty())
+    if (auto p = improvement(finals_ok); !p.is_null()) results["probability_of_improvement_without_failed"] = p;
+
+  // The paper's claims (Section 5.3), judged by the rules fixed before the runs were collected.
+  const ClaimsReport claims = judge_claims(e, facts);
+  if (!claims.markdown.empty()) {
+    results["claims"] = claims.json;
+    rl::write_file_atomic(out / "claims.md", claims.markdown);
   }
 
   // Across tasks (eqs. (10.1), (10.7)): each run's final score normalised per task (0: the random
@@ -280,7 +331,17 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     nlohmann::json aggregate = nlohmann::json::object();
     aggregate_md = "| configuration | tasks | runs | IQM of normalised finals [95% stratified bootstrap CI] | mean [95% CI] |\n"
                    "|---|---|---|---|---|\n";
-    for (const auto& [config, per_task] : finals) {
+    // All seeds, then (where some failed) without the failed seeds: a task with none failed keeps all.
+    std::vector<std::pair<std::string, std::map<std::string, std::map<std::string, std::vector<double>>>>> views = {{"", finals}};
+    if (!finals_ok.empty()) {
+      auto merged = finals;
+      for (const auto& [config, per_task] : finals_ok)
+        for (const auto& [task, v] : per_task) merged[config][task] = v;
+      views.emplace_back(" (without failed)", merged);
+    }
+    for (const auto& [suffix, view] : views)
+    for (const auto& [config_name, per_task] : view) {
+      const std::string config = config_name + suffix;
       rl::stats::Groups normalized;
       std::vector<double> all;
       for (const auto& task : e.tasks) {
@@ -290,14 +351,14 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
         all.insert(all.end(), normalized.back().begin(), normalized.back().end());
       }
       if (normalized.empty()) continue;
-      const auto iqm = rl::stats::stratified_bootstrap(normalized, rl::stats::pooled_interquartile_mean, 0.95, kResamples, kSeed);
+      const auto iqm = rl::stats::stratified_bootstrap(normalized, rl::stats::pooled_interquartile_mean, kConfidence, kResamples, kSeed);
       const auto mean = rl::stats::stratified_bootstrap(
           normalized, [](const rl::stats::Groups& g) {
             std::vector<double> pooled;
             for (const auto& x : g) pooled.insert(pooled.end(), x.begin(), x.end());
             return rl::stats::mean(pooled);
           },
-          0.95, kResamples, kSeed);
+          kConfidence, kResamples, kSeed);
       profiles.push_back(rl::stats::performance_profile(all, taus));
       profile_csv.append(",").append(config);
       aggregate[config] = {{"tasks", normalized.size()}, {"runs", all.size()}, {"iqm", interval_json(iqm)},

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <limits>
 #include <set>
 
 #include <fmt/format.h>
@@ -137,6 +138,11 @@ Experiment load_experiment(const std::string& name) {
   return load_experiment_file(experiments_dir() / (name + ".toml"));
 }
 
+double Experiment::failure_level(const std::string& task) const {
+  if (!failure_random_mean.count(task)) return -std::numeric_limits<double>::infinity();
+  return failure_random_mean.at(task) + failure_sigmas * failure_random_std.at(task);
+}
+
 Experiment load_experiment_file(const fs::path& file) {
   const Reader r(file);
   toml::table doc;
@@ -146,7 +152,7 @@ Experiment load_experiment_file(const fs::path& file) {
     throw rl::UsageError(fmt::format("{}:{}: not valid TOML: {}", file.string(), e.source().begin.line, e.description()));
   }
   r.only(doc, "", {"title", "paper", "uses", "tasks", "configuration", "grid", "thresholds", "paper_table1", "normalization",
-                  "scales"});
+                  "failure", "published_td3", "scales"});
   Experiment e;
   e.name = file.stem().string();
   e.title = r.text(doc.get("title"), "title");
@@ -217,6 +223,37 @@ Experiment load_experiment_file(const fs::path& file) {
       }
     }
   }
+
+  if (const toml::node* f = doc.get("failure")) {
+    const auto& t = r.table(f, "failure");
+    r.only(t, "failure", {"sigmas", "random_mean", "random_std"});
+    const toml::node* sigmas = t.get("sigmas");
+    if (!sigmas || !sigmas->is_number() || *sigmas->value<double>() < 0)
+      r.fail("failure.sigmas", "missing or not a number >= 0");
+    e.failure_sigmas = *sigmas->value<double>();
+    for (const char* which : {"random_mean", "random_std"}) {
+      auto& into = std::string(which) == "random_mean" ? e.failure_random_mean : e.failure_random_std;
+      const std::string where = std::string("failure.") + which;
+      for (const auto& task : e.tasks) {
+        const toml::node* v = r.table(t.get(which), where).get(task);
+        if (!v || !v->is_number()) r.fail(where, "no number for task " + task + "; every task needs one");
+        into[task] = *v->value<double>();
+      }
+    }
+  }
+  if (const toml::node* p = doc.get("published_td3"))
+    for (const auto& [task, value] : r.table(p, "published_td3")) {
+      const std::string where = "published_td3." + std::string(task.str());
+      if (std::find(e.tasks.begin(), e.tasks.end(), std::string(task.str())) == e.tasks.end())
+        r.fail(where, "not a task of this experiment");
+      const auto& entry = r.table(&value, where);
+      r.only(entry, where, {"steps", "mean"});
+      const toml::node* steps = entry.get("steps");
+      const toml::node* mean = entry.get("mean");
+      if (!steps || !steps->is_integer() || *steps->value<std::int64_t>() <= 0) r.fail(where + ".steps", "missing or not an integer > 0");
+      if (!mean || !mean->is_number()) r.fail(where + ".mean", "missing or not a number");
+      e.published_td3[std::string(task.str())] = {*steps->value<std::int64_t>(), *mean->value<double>()};
+    }
 
   const auto& scales = r.table(doc.get("scales"), "scales");
   for (const auto& [key, node] : scales) {

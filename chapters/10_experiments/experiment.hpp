@@ -57,6 +57,18 @@ struct Experiment {
   std::map<std::string, Scale> scales;       // "smoke", "here", "paper"
   std::map<std::string, std::map<std::string, double>> paper_table1;  // configuration -> task -> the paper's value
   std::map<std::string, double> normalization_random, normalization_reference;  // per task: scores 0 and 1
+  // The failure rule (10.9): a run failed when its online actor's best evaluation never exceeds
+  // random_mean + sigmas * random_std of its task. Empty maps: no rule (no run fails).
+  double failure_sigmas = 0;
+  std::map<std::string, double> failure_random_mean, failure_random_std;
+  // The baseline check: per task, the published TD3's mean evaluation at `steps` (the TD3 paper's curves).
+  struct Published {
+    std::int64_t steps = 0;
+    double mean = 0;
+  };
+  std::map<std::string, Published> published_td3;
+  // The failure level of a task: random_mean + sigmas * random_std; -infinity without a rule.
+  double failure_level(const std::string& task) const;
 };
 
 // One planned run.

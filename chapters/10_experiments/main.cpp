@@ -6,6 +6,8 @@
 //   ch10_experiments status EXPERIMENT --scale S [--out ROOT]
 //   ch10_experiments collect EXPERIMENT --scale S [--out ROOT]
 //   ch10_experiments exec EXPERIMENT --scale S --index I [--out ROOT]   (one run: a Slurm array task)
+//   ch10_experiments export EXPERIMENT --scale S [--out ROOT] --to DIR   (the complete runs' files, to commit)
+//   ch10_experiments power [--seeds N] [--trials T]                      (the power of the claims' rule)
 //
 // See README.md in this folder and docs/interfaces.md.
 #include <unistd.h>
@@ -15,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "10_experiments/claims.hpp"
 #include "10_experiments/collect.hpp"
 #include "10_experiments/estimate.hpp"
 #include "10_experiments/experiment.hpp"
@@ -91,6 +94,11 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
     run->add_option("--signal-seconds", slurm.signal_seconds, "slurm: SIGTERM this long before the time limit")
         ->check(CLI::Range(1, 65535))->capture_default_str();
+    ch10::LocalOptions local;
+    run->add_option("--seeds", local.seeds, "local: only the runs of these seeds (e.g. --seeds 1 2)");
+    run->add_option("--hours", local.hours,
+                    "local: start a run only if, by its estimate (plan --estimate), it ends within this many hours")
+        ->check(CLI::PositiveNumber);
     run->add_flag("--dry-run", slurm.dry_run,
                   "check every run's settings and print what would run (slurm: also write the scripts and print the sbatch "
                   "commands); run and submit nothing");
@@ -100,6 +108,17 @@ int main(int argc, char** argv) {
 
     CLI::App* collect = app.add_subcommand("collect", "the experiment's tables, figures and results.json from its runs");
     add_common(collect, c);
+
+    fs::path export_to;
+    CLI::App* export_cmd = app.add_subcommand("export", "copy the complete runs' configs, summaries and CSV files (no checkpoints) to another root");
+    add_common(export_cmd, c);
+    export_cmd->add_option("--to", export_to, "the root to copy into, e.g. figures/data/ch10")->required();
+
+    int power_seeds = 5, power_trials = 2000;
+    CLI::App* power = app.add_subcommand("power", "how often the claims' rule says \"reproduced\" for a true effect of d standard deviations");
+    power->add_option("--seeds", power_seeds, "seeds per algorithm")->check(CLI::Range(2, 100))->capture_default_str();
+    power->add_option("--trials", power_trials, "simulated experiments per effect")->check(CLI::Range(10, 1000000))
+        ->capture_default_str();
 
     std::size_t index = 0;
     CLI::App* exec = app.add_subcommand("exec", "run line INDEX of a frozen plan (what a Slurm array task calls)");
@@ -127,6 +146,10 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (*power) {
+      fmt::print("{}", ch10::power_table(power_seeds, power_trials, 1));
+      return 0;
+    }
     const auto sweep = ch10::sweep_dir(c.root, c.experiment, c.scale);
     if (*exec) {
       const auto runs = ch10::read_frozen_plan(sweep);
@@ -141,6 +164,11 @@ int main(int argc, char** argv) {
     if (*collect) return ch10::collect(e, c.scale, c.root);
     const auto runs = ch10::plan(e, c.scale, c.root);
     if (*status) return ch10::print_status(runs, sweep);
+    if (*export_cmd) {
+      const std::size_t n = ch10::export_runs(runs, c.root, sweep, export_to);
+      fmt::print("exported {} runs to {}\n", n, (export_to / fs::relative(sweep, c.root)).string());
+      return 0;
+    }
     if (*plan) {
       if (estimate) return ch10::print_estimate(runs, own_folder());
       for (const auto& r : runs) fmt::print("{}\t{}\n", r.dir.string(), r.command());
@@ -150,7 +178,9 @@ int main(int argc, char** argv) {
     for (const auto& r : runs) ch10::dry_run(r, own_folder());
     if (backend == "local" && slurm.dry_run) {
       for (const auto& r : runs)
-        if (!fs::exists(r.dir / "summary.json")) fmt::print("{}\t{}\n", r.dir.string(), r.command());
+        if (!fs::exists(r.dir / "summary.json") &&
+            (local.seeds.empty() || std::find(local.seeds.begin(), local.seeds.end(), r.seed) != local.seeds.end()))
+          fmt::print("{}\t{}\n", r.dir.string(), r.command());
       fmt::print("(dry run: the runs above would run; nothing was written)\n");
       return 0;
     }
@@ -158,7 +188,16 @@ int main(int argc, char** argv) {
     if (!fs::exists(sweep / "experiment.toml"))
       fs::copy_file(ch10::experiments_dir() / (c.experiment + ".toml"), sweep / "experiment.toml");
     if (backend == "slurm") return ch10::submit_slurm(c.experiment, c.scale, runs.size(), c.root, sweep, slurm);
-    const int code = ch10::run_local(runs, c.root, sweep, jobs);
-    return code == rl::kExitFinished ? ch10::collect(e, c.scale, c.root) : code;
+    local.jobs = jobs;
+    if (local.hours > 0)
+      for (const auto& est : ch10::estimate(runs, own_folder())) local.estimate_seconds.push_back(est.seconds);
+    std::size_t left = 0;
+    const int code = ch10::run_local(runs, c.root, sweep, local, left);
+    if (code != rl::kExitFinished) return code;
+    if (left > 0) {
+      fmt::print("{} runs are left; `status` lists them (collect by hand for a partial sweep)\n", left);
+      return 0;
+    }
+    return ch10::collect(e, c.scale, c.root);
   });
 }

@@ -246,27 +246,46 @@ int exec_one(const Run& run, const fs::path& root, const fs::path& sweep, bool v
   return code;
 }
 
-int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path& sweep, int jobs) {
+int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path& sweep, const LocalOptions& o,
+              std::size_t& left) {
   std::vector<std::size_t> pending;
-  for (std::size_t i = 0; i < runs.size(); ++i)
-    if (!fs::exists(runs[i].dir / "summary.json")) pending.push_back(i);
-  fmt::print("{} runs, {} complete, {} to run, {} at a time\n", runs.size(), runs.size() - pending.size(),
-             pending.size(), jobs);
+  std::size_t unfinished = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (fs::exists(runs[i].dir / "summary.json")) continue;
+    ++unfinished;
+    if (o.seeds.empty() || std::find(o.seeds.begin(), o.seeds.end(), runs[i].seed) != o.seeds.end()) pending.push_back(i);
+  }
+  fmt::print("{} runs, {} complete, {} to run{}, {} at a time{}\n", runs.size(), runs.size() - unfinished, pending.size(),
+             o.seeds.empty() ? "" : fmt::format(" (seeds {})", fmt::join(o.seeds, ", ")), o.jobs,
+             o.hours > 0 ? fmt::format(", each only if its estimate ends within {} hours", o.hours) : "");
   std::fflush(stdout);
   const ForwardSignals forward;
   g_stop = 0;
   std::map<pid_t, std::size_t> live;
-  std::size_t next = 0, done = 0;
+  std::size_t started_count = 0, done = 0;
   int failed = 0, stopped = 0;
   using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
   std::map<pid_t, Clock::time_point> started;
-  while (next < pending.size() || !live.empty()) {
-    while (!g_stop && next < pending.size() && static_cast<int>(live.size()) < jobs) {
-      const pid_t pid = spawn(runs[pending[next]], root, sweep);
-      live[pid] = pending[next++];
+  // The next pending run to start: the first, or with --hours the first that still fits.
+  auto next_run = [&]() -> std::ptrdiff_t {
+    const double remaining = o.hours * 3600.0 - std::chrono::duration<double>(Clock::now() - start).count();
+    for (std::size_t k = 0; k < pending.size(); ++k)
+      if (o.hours <= 0 || o.estimate_seconds.at(pending[k]) <= remaining) return static_cast<std::ptrdiff_t>(k);
+    return -1;
+  };
+  while (true) {
+    while (!g_stop && static_cast<int>(live.size()) < o.jobs) {
+      const std::ptrdiff_t k = next_run();
+      if (k < 0) break;
+      const std::size_t i = pending[static_cast<std::size_t>(k)];
+      pending.erase(pending.begin() + k);
+      const pid_t pid = spawn(runs[i], root, sweep);
+      live[pid] = i;
       started[pid] = Clock::now();
+      ++started_count;
     }
-    if (live.empty()) break;  // stopped before starting the rest
+    if (live.empty()) break;  // nothing more to start (or stopped)
     int status = 0;
     const pid_t pid = wait_any(status);
     if (pid <= 0 || !live.count(pid)) continue;
@@ -280,10 +299,11 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
     else if (code != rl::kExitFinished && code != rl::kExitDiverged) ++failed;
     std::string why;
     if (code != rl::kExitFinished) why = ": " + last_line(log_file(sweep, run, ".log"));
-    fmt::print("[{}/{}] {} exit {} ({}) after {:.0f} s{}\n", done, pending.size(), run.dir.string(), code,
+    fmt::print("[{}/{}] {} exit {} ({}) after {:.0f} s{}\n", done, started_count + pending.size(), run.dir.string(), code,
                rl::exit_code_meaning(code), seconds, why);
     std::fflush(stdout);
   }
+  left = unfinished - started_count + static_cast<std::size_t>(stopped) + static_cast<std::size_t>(failed);
   if (g_stop || stopped) {
     fmt::print("stopped: {} runs wrote a checkpoint; run the same command again to continue\n", stopped);
     return rl::kExitStopped;
@@ -292,7 +312,48 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
     fmt::print("{} runs failed (see `status`); the others are complete\n", failed);
     return rl::kExitInternal;
   }
+  if (!pending.empty())
+    fmt::print("{} runs not started: by their estimates they would not end within --hours {}\n", pending.size(), o.hours);
   return rl::kExitFinished;
+}
+
+namespace {
+// Copies `from` to `to` unless `to` holds the same bytes; true if it copied. Other bytes: refused.
+bool copy_same_or_new(const fs::path& from, const fs::path& to) {
+  const std::string bytes = rl::read_file(from);
+  if (fs::exists(to)) {
+    if (rl::read_file(to) == bytes) return false;
+    throw rl::UsageError(fmt::format("{} exists with other bytes than {}; an exported run does not change (delete it "
+                                     "to export it again)", to.string(), from.string()));
+  }
+  fs::create_directories(to.parent_path());
+  rl::write_file_atomic(to, bytes);
+  return true;
+}
+}  // namespace
+
+std::size_t export_runs(const std::vector<Run>& runs, const fs::path& root, const fs::path& sweep, const fs::path& to) {
+  const fs::path to_sweep = to / fs::relative(sweep, root);
+  if (fs::exists(sweep / "experiment.toml")) copy_same_or_new(sweep / "experiment.toml", to_sweep / "experiment.toml");
+  std::size_t exported = 0;
+  for (const auto& run : runs) {
+    if (!fs::exists(run.dir / "summary.json")) continue;
+    const fs::path dest = to / fs::relative(run.dir, root);
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(run.dir)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.is_regular_file() && (name == "config.toml" || name == "config.json" || name == "summary.json" ||
+                                      entry.path().extension() == ".csv"))
+        files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    bool any = false;
+    for (const auto& f : files)
+      if (f.filename() != "summary.json") any |= copy_same_or_new(f, dest / f.filename());
+    any |= copy_same_or_new(run.dir / "summary.json", dest / "summary.json");  // last: it marks the run complete
+    exported += any;
+  }
+  return exported;
 }
 
 RunState run_state(const Run& run, const fs::path& sweep) {

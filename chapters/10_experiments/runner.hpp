@@ -33,11 +33,28 @@ std::vector<Run> read_frozen_plan(const std::filesystem::path& sweep);
 // passes SIGTERM and SIGINT on to it. Returns the run's exit code (rl::ExitCode).
 int exec_one(const Run& run, const std::filesystem::path& root, const std::filesystem::path& sweep, bool verbose);
 
-// Runs every unfinished run, `jobs` at a time, in plan order. On SIGTERM or SIGINT: passes it on,
-// starts nothing more, waits for the runs' checkpoints, and returns rl::kExitStopped. Otherwise
-// returns 0 when every run is complete (finished or diverged), rl::kExitInternal if any failed.
+// What the local pool runs.
+struct LocalOptions {
+  int jobs = 1;                          // runs at a time
+  std::vector<std::uint64_t> seeds;      // only the runs of these seeds (empty: every seed)
+  double hours = 0;                      // > 0: start a run only if, by its estimate, it ends within
+  std::vector<double> estimate_seconds;  // this many hours of the pool's start (one estimate per run)
+};
+
+// Runs the unfinished runs that `o` selects, `o.jobs` at a time, in plan order (with `o.hours`: the
+// first pending run that still fits). On SIGTERM or SIGINT: passes it on, starts nothing more,
+// waits for the runs' checkpoints, and returns rl::kExitStopped. Otherwise returns 0 when every run
+// it started is complete (finished or diverged), rl::kExitInternal if any failed. `left` is set to
+// the number of unfinished runs it did not start.
 int run_local(const std::vector<Run>& runs, const std::filesystem::path& root, const std::filesystem::path& sweep,
-              int jobs);
+              const LocalOptions& o, std::size_t& left);
+
+// Copies what a reader needs of every complete run (config.toml, config.json, summary.json and its
+// CSV files; not the checkpoints) and the sweep's experiment.toml into the same layout under `to`
+// (`to`/<experiment>/<scale>/...). A file there already with other bytes is refused (rl::UsageError):
+// an exported run does not change. Returns the number of runs newly exported.
+std::size_t export_runs(const std::vector<Run>& runs, const std::filesystem::path& root, const std::filesystem::path& sweep,
+                        const std::filesystem::path& to);
 
 // One run's state.
 struct RunState {
