@@ -10,7 +10,7 @@ rl_chapter(ch08_random_walk 08_random_walk SOURCES main.cpp)
 rl_chapter(ch09_conservative_td3 09_conservative_td3 SOURCES main.cpp)
 
 # Chapter 10: the experiments engine.
-rl_chapter(ch10_experiments 10_experiments SOURCES main.cpp experiment.cpp runner.cpp slurm.cpp estimate.cpp collect.cpp)
+rl_chapter(ch10_experiments 10_experiments SOURCES main.cpp experiment.cpp runner.cpp slurm.cpp estimate.cpp collect.cpp claims.cpp)
 foreach(exe ch10_experiments ch10_experiments_mine)
   target_compile_definitions(${exe} PRIVATE RL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # A sweep runs the executables built beside it: `ch10_experiments run` copies them.
