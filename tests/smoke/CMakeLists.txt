@@ -321,8 +321,8 @@ rl_smoke(ch10_local_dry_run RC 0 STDOUT_REGEX "dry run: the runs above would run
 rl_smoke(ch10_plan_seed_major RC 0 STDOUT_REGEX "^[^\n]*figure3/smoke/td3/Hopper/td3-2018/seed1\tch07_td3 --task Hopper --seed 1 --total-timesteps 1200 "
          COMMAND ${ch10} plan figure3 --scale smoke --out ${ch10_out})
 set(pngs_figure1 figure1.png)
-set(pngs_figure3 figure3.png figure12.png performance_profile.png aggregate.md)
-set(pngs_figure4 figure4.png)
+set(pngs_figure3 figure3.png figure12.png performance_profile.png aggregate.md claims.md)
+set(pngs_figure4 figure4.png claims.md)
 set(pngs_ablation ablation_f1000_n5.png ablation_f1000_n10.png ablation_f1000_n100.png ablation_f10000_n5.png
                   ablation_f10000_n10.png ablation_f10000_n100.png)
 rl_smoke(ch10_estimate RC 0 STDOUT_REGEX "24 runs: [0-9.]+ CPU-hours in all" COMMAND ${ch10} plan figure3 --scale smoke --estimate)
@@ -339,6 +339,24 @@ foreach(experiment figure1 figure3 figure4 ablation)
            DEPENDS smoke_ch10_${experiment}_smoke COMMAND ${ch10} status ${experiment} --scale smoke --out ${ch10_out})
 endforeach()
 set_tests_properties(smoke_ch10_figure4_smoke PROPERTIES DEPENDS smoke_ch10_figure3_smoke)
+# export, then collect from the exported files alone: the same tables, curves and results.json.
+add_test(NAME smoke_ch10_export_collect_same
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${ch10_out} smoke figure3 figure4)
+set_tests_properties(smoke_ch10_export_collect_same PROPERTIES LABELS "smoke" DEPENDS "smoke_ch10_figure3_smoke;smoke_ch10_figure4_smoke")
+# An exported run does not change: a second export over a changed file is refused.
+rl_smoke(ch10_export_refuses_changed RC 2 ONE_LINE STDERR_REGEX "exists with other bytes than .*an exported run does not change"
+         DEPENDS smoke_ch10_figure4_smoke
+         COMMAND bash -c "rm -rf ${ch10_out}/exported && ${ch10} export figure4 --scale smoke --out ${ch10_out} --to ${ch10_out}/exported >/dev/null && echo 1 >> ${ch10_out}/exported/figure4/smoke/ctd3/Ant/ctd3-c0.2/seed1/episodes.csv && ${ch10} export figure4 --scale smoke --out ${ch10_out} --to ${ch10_out}/exported")
+rl_smoke(ch10_run_some_seeds RC 0 STDOUT_REGEX "4 runs, 0 complete, 2 to run \\(seeds 2\\).*2 runs are left" CLEAN ${ch10_out}/seeds
+         COMMAND ${ch10} run figure1 --scale smoke --seeds 2 --jobs 2 --out ${ch10_out}/seeds)
+rl_smoke(ch10_run_hours_none_fit RC 0 STDOUT_REGEX "4 runs not started: by their estimates they would not end within --hours 1e-05"
+         CLEAN ${ch10_out}/hours COMMAND ${ch10} run figure1 --scale smoke --hours 0.00001 --out ${ch10_out}/hours)
+rl_smoke(ch10_power RC 0 STDOUT_REGEX "\\| 0.0 \\| 0.500 \\| .*\\| 4.0 \\| 0.998 \\|" COMMAND ${ch10} power --trials 50)
+rl_smoke(ch10_power_bad_seeds RC 2 ONE_LINE STDERR_REGEX "--seeds: Value 1 not in range 2 to 100" COMMAND ${ch10} power --seeds 1)
+# The committed here-scale sweeps (issue #11): their results/ are what collect makes of their runs.
+add_test(NAME smoke_ch10_committed_results_here
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${CMAKE_SOURCE_DIR}/figures/data/ch10 here figure3 figure4)
+set_tests_properties(smoke_ch10_committed_results_here PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME smoke_ch10_slurm_same_results
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_ch10_slurm.sh ${ch10} ${scratch}/ch10_slurm
                  ${ch10_out}/figure3/smoke/results/results.json)
