@@ -18,6 +18,9 @@ file(l, t) = curves."/".l."_".t.".csv"
 exists_file(f) = system("test -f '".f."' && echo 1 || echo 0") + 0
 seeds_in(f) = system("head -1 '".f."' | tr ',' '\\n' | grep -c '^online_seed'") + 0
 seed_name(f, k) = system("head -1 '".f."' | tr ',' '\\n' | grep '^online_seed' | sed -n ".k."p | sed 's/online_//'")
+# A failed seed (10.9) is drawn dashed: curves/<variant>_<task>_failed.txt names them ("seed3 seed5").
+failed_of(l, t) = system("cat '".curves."/".l."_".t."_failed.txt' 2>/dev/null")
+is_failed(list, s) = strstrt(" ".list." ", " ".s." ") > 0
 set multiplot layout rows, cols title heading
 set xlabel "environment step"
 set ylabel "evaluation return"
@@ -34,8 +37,10 @@ do for [t in tasks] {
         a = actor_of(l, word(actors, j))
         lt = (i - 1) * words(actors) + j
         if (means_only eq "0") {
+          failed = failed_of(l, t)
           do for [k = 1:seeds_in(f)] {
-            cmd = cmd.(cmd eq "" ? "" : ", ")."'".f."' using 'step':'".a."_".seed_name(f, k)."' with lines lw 0.6 lt ".lt." dt 1 notitle"
+            s = seed_name(f, k)
+            cmd = cmd.(cmd eq "" ? "" : ", ")."'".f."' using 'step':'".a."_".s."' with lines lw 0.6 lt ".lt." dt ".(is_failed(failed, s) ? 2 : 1)." ".(is_failed(failed, s) ? "title '".l." ".s." failed (10.9)' noenhanced" : "notitle")
           }
         }
         cmd = cmd.(cmd eq "" ? "" : ", ")."'".f."' using 'step':'mean_".a."' with lines lw 2.5 lt ".lt." title '".l." (".a.")' noenhanced"

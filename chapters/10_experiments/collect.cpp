@@ -275,6 +275,12 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
       }
     if (!ok.seeds.empty() && ok.seeds.size() < g.seeds.size()) summarize(ok, true);
     rl::write_file_atomic(out / "curves" / fmt::format("{}_{}.csv", file_label(g.label), g.task), curve_csv(g));
+    // The failed seeds (10.9), for the figures to mark: "seed3 seed5", written only if one failed.
+    std::string failed_names;
+    for (const auto& s : g.seeds)
+      if (s.failed) failed_names.append(failed_names.empty() ? "" : " ").append(fmt::format("seed{}", s.seed));
+    if (!failed_names.empty())
+      rl::write_file_atomic(out / "curves" / fmt::format("{}_{}_failed.txt", file_label(g.label), g.task), failed_names + "\n");
     // The swap tests of Conservative TD3 (Figure 4a-c): step, seed, each actor's std, the difference of the means.
     if (fs::exists(g.dirs.front() / "swaps.csv")) {
       std::string swaps = "step,seed,std_online,std_target,mean_difference\n";
