@@ -14,6 +14,10 @@ std::string number(std::optional<double> x) {
 
 }  // namespace
 
+bool flat_tie(const rl::stats::Decision& d) {
+  return d.online.n > 0 && d.online.std == 0 && d.target.std == 0 && d.online.mean == d.target.mean;
+}
+
 ConservativeRule::ConservativeRule(const ConservativeConfig& config, ch06::Agent& agent, std::uint64_t seed)
     : config_(config),
       agent_(agent),
@@ -39,6 +43,8 @@ void ConservativeRule::after_evaluation(std::int64_t step, const std::vector<rl:
   for (const auto& e : target) y.push_back(e.ret);
   const rl::stats::Decision d = rl::stats::decide(x, y, config_.criterion, bootstrap_rng_);
   ++tests_;
+  // With --no-escape-on-tie, two actors that score the same on every episode give no reason to escape.
+  if (!config_.escape_on_tie && flat_tie(d)) last_change_ = step;
   const Outcome outcome = conservative_step(d.swap, step, last_change_, config_.max_steps_without_swap,
                                             config_.param_noise, agent_.actor(), agent_.actor_target(), noise_rng_);
   if (outcome == Outcome::kSwap) {

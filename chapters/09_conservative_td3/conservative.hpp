@@ -29,6 +29,9 @@ struct ConservativeConfig {
   double trust_region = 0.0;                   // lambda of lambda * ||pi(s) - pi_target(s)||^2 (the code's 0)
   std::string collect = "alternate";           // alternate (per episode), alternate-step, online, target
   bool swap_critic = false;                    // also hard-copy the critics into their targets on a swap
+  // A remedy (chapter 10), off by default: false makes an exact tie with no spread (both actors the
+  // same return in every test episode, e.g. 1000 on InvertedPendulum) restart the escape's clock.
+  bool escape_on_tie = true;
 };
 
 // What one test did to the actors.
@@ -41,6 +44,11 @@ enum class Outcome { kKeep, kSwap, kEscape };
 // sets last_change = step.
 Outcome conservative_step(bool swap, std::int64_t step, std::int64_t& last_change, std::int64_t max_steps_without_swap,
                           double param_noise, rl::nn::Mlp& actor, rl::nn::Mlp& actor_target, rl::Rng& noise_rng);
+
+// A tie without spread: both actors' test episodes all returned the same value (chapter 09's lock:
+// a target that scores 1000 on every InvertedPendulum episode against an online actor that does too).
+// With escape_on_tie off, such a test restarts the escape's clock.
+bool flat_tie(const rl::stats::Decision& d);
 
 class ConservativeRule {
  public:

@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
     cli.setting("--collect", cons.collect, "which actor collects data")
         ->check(rl::one_of({"alternate", "alternate-step", "online", "target"}));
     cli.flag_setting("--swap-critic", cons.swap_critic, "also hard-copy the critics into their targets on a swap");
+    cli.flag_setting("--escape-on-tie", cons.escape_on_tie,
+                     "escape on schedule even when both actors scored the same return on every test episode (off: such a "
+                     "tie restarts the escape's clock)");
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
     rl::nn::set_backend(loop.backend);  // before the first product

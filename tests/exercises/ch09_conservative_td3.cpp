@@ -108,4 +108,19 @@ TEST_SUITE("ch09") {
     std::int64_t never = 0;
     CHECK(ch09::conservative_step(false, 1000000, never, 0, 0.01, actor, target, rng) == ch09::Outcome::kKeep);
   }
+  // Not an exercise: the remedy --no-escape-on-tie of chapter 10 restarts the escape's clock only on
+  // a tie without spread, the lock of chapter 09 (both actors 1000 on every episode).
+  TEST_CASE("the tie rule: only equal means with zero spread on both sides are a flat tie") {
+    rl::stats::Decision d;
+    d.online = {10, 1000, 0};
+    d.target = {10, 1000, 0};
+    CHECK_MESSAGE(ch09::flat_tie(d), "1000 on every episode of both actors is the lock of chapter 09");
+    d.online = {10, 1000, 0.5};
+    CHECK_MESSAGE(!ch09::flat_tie(d), "a spread on one side is not a flat tie: the test may still be informative");
+    d.online = {10, 999, 0};
+    CHECK_MESSAGE(!ch09::flat_tie(d), "different means are not a tie");
+    d.online = {0, 0, 0};
+    d.target = {0, 0, 0};
+    CHECK_MESSAGE(!ch09::flat_tie(d), "no episodes: nothing was tested");
+  }
 }

@@ -254,6 +254,11 @@ rl_smoke(ch09_ddpg_base RC 0 CLEAN ${out}_ddpg FOLDER ${out}_ddpg FILES swaps.cs
          COMMAND ${bin} ${short09} --base ddpg --trust-region 0.1 --collect alternate-step --swap-critic --out ${out}_ddpg --quiet)
 rl_smoke(ch09_eval_in_budget_store_eval RC 0 CLEAN ${out}_budget FOLDER ${out}_budget FILES summary.json
          STDOUT_REGEX "swaps" COMMAND ${bin} ${short09} --eval-in-budget --store-eval --out ${out}_budget --quiet)
+# The remedy of chapter 10: accepted, and recorded in config.toml so that --config reproduces it.
+rl_smoke(ch09_no_escape_on_tie RC 0 CLEAN ${out}_tie FOLDER ${out}_tie FILES swaps.csv config.toml
+         COMMAND ${bin} ${short09} --no-escape-on-tie --out ${out}_tie --quiet)
+rl_smoke(ch09_no_escape_on_tie_in_config RC 0 STDOUT_REGEX "escape_on_tie = false" DEPENDS smoke_ch09_no_escape_on_tie
+         COMMAND ${CMAKE_COMMAND} -E cat ${out}_tie/config.toml)
 rl_smoke(ch09_iclr RC 0 CLEAN ${out}_iclr FOLDER ${out}_iclr FILES swaps.csv
          COMMAND ${bin} --preset ctd3-iclr ${short09} --out ${out}_iclr --quiet)
 rl_smoke(ch09_bernstein_needs_range RC 2 ONE_LINE STDERR_REGEX "bernstein needs --range" ABSENT ${out}_bad
