@@ -2,6 +2,7 @@
 add_library(rl_common STATIC
   io/atomic_file.cpp
   io/build_info.cpp
+  io/checkpoint_folder.cpp
   io/cli.cpp
   io/csv.cpp
   io/process.cpp

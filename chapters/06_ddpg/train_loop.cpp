@@ -9,11 +9,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iterator>
+#include <limits>
+#include <span>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint_folder.hpp"
 #include "io/progress.hpp"
 #include "io/stop_signal.hpp"
 #include "stats/summary.hpp"
@@ -76,6 +79,8 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
       ->check(rl::at_least(1));
   cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
+  cli.flag_setting("--check-finite", cfg.check_finite,
+                   "end the run as diverged (exit 4) at a NaN or infinity in an observation, a critic loss or an actor");
 }
 
 void check_loop_config(const LoopConfig& cfg) {
@@ -94,6 +99,43 @@ namespace {
 int crash_in_checkpoint() {
   const char* v = std::getenv("RL_TEST_CRASH_IN_CHECKPOINT");
   return v ? std::atoi(v) : 0;
+}
+
+// For tests: RL_TEST_POISON_OBSERVATION_AT=N puts a NaN into entry 0 of the observation the agent
+// sees after environment step N (a poisoned sensor), to make a run diverge on purpose.
+std::int64_t poison_observation_at() {
+  const char* v = std::getenv("RL_TEST_POISON_OBSERVATION_AT");
+  return v ? std::atoll(v) : -1;
+}
+
+}  // namespace
+
+std::int64_t replay_capacity(const LoopConfig& cfg, int max_episode_steps) {
+  std::int64_t most = cfg.total_timesteps;
+  if (cfg.store_eval && !cfg.eval_in_budget) {
+    const std::int64_t evaluations = cfg.total_timesteps / cfg.eval_freq + 2;  // step 0 and a final one
+    const std::int64_t per = (cfg.eval_target ? 2 : 1) * std::max(cfg.eval_episodes, cfg.report_episodes);
+    most += evaluations * per * max_episode_steps;
+  }
+  return std::min(cfg.buffer_size, most);
+}
+
+namespace {
+
+// The first entry of `x` that is not finite, or -1.
+std::ptrdiff_t first_not_finite(std::span<const float> x) {
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i])) return static_cast<std::ptrdiff_t>(i);
+  return -1;
+}
+
+// "" if every parameter of `net` is finite, else which tensor holds what.
+std::string not_finite_parameter(rl::nn::Mlp& net, const std::string& name) {
+  for (const auto& t : rl::nn::network_tensors(net, name + ".")) {
+    const std::span<const float> v(static_cast<const float*>(t.data), static_cast<std::size_t>(t.rows * t.cols));
+    if (const auto i = first_not_finite(v); i >= 0) return fmt::format("{} is {} at entry {}", t.name, v[static_cast<std::size_t>(i)], i);
+  }
+  return "";
 }
 
 }  // namespace
@@ -120,7 +162,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   rl::Rng replay_rng = rl::Rng::stream(run.seed, "replay");
   rl::Rng env_rng = rl::Rng::stream(run.seed, "env");
   rl::Rng eval_rng = rl::Rng::stream(run.seed, "evaluation");
-  rl::ReplayBuffer buffer(obs_dim, act_dim, std::min(cfg.buffer_size, cfg.total_timesteps));
+  rl::ReplayBuffer buffer(obs_dim, act_dim, replay_capacity(cfg, task->max_episode_steps()));
   rl::Batch batch;
 
   rl::CsvTable episodes({"step", "episode", "actor", "return", "length", "terminated"});
@@ -174,6 +216,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   if (hooks.checkpoint) hooks.checkpoint(state);
 
   const fs::path checkpoint_dir = folder.file("checkpoints");
+  const rl::CheckpointFolder checkpoints(checkpoint_dir);  // the newest two, each with its manifest
   auto save_outputs = [&](const fs::path& dir) {
     rl::write_file_atomic(dir / "episodes.csv", episodes.str());
     rl::write_file_atomic(dir / "evaluations.csv", evaluations.str());
@@ -206,20 +249,13 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     buffer_next = buffer.next_index();
     const double saved_seconds = seconds_before;
     seconds_before = elapsed();
-    fs::create_directories(checkpoint_dir);
-    const fs::path tmp = checkpoint_dir / fmt::format(".tmp_step_{}", step);
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
-    state.save(tmp / "state.bin");
-    static int written_here = 0;
-    if (++written_here == crash_in_checkpoint()) std::raise(SIGKILL);  // a kill in the middle of a checkpoint
-    rl::nn::save_tensors(tmp / "replay.bin", buffer.tensors());
-    save_outputs(tmp);
-    const fs::path final_dir = checkpoint_dir / fmt::format("step_{}", step);
-    fs::remove_all(final_dir);
-    fs::rename(tmp, final_dir);  // the checkpoint exists, complete, from here on
-    for (const auto& entry : fs::directory_iterator(checkpoint_dir))
-      if (entry.path() != final_dir) fs::remove_all(entry.path());
+    checkpoints.write(step, [&](const fs::path& tmp) {
+      state.save(tmp / "state.bin");
+      static int written_here = 0;
+      if (++written_here == crash_in_checkpoint()) std::raise(SIGKILL);  // a kill in the middle of a checkpoint
+      rl::nn::save_tensors(tmp / "replay.bin", buffer.tensors());
+      save_outputs(tmp);
+    });
     seconds_before = saved_seconds;
     save_outputs(folder.path());  // the results so far, for plots of a run in progress
   };
@@ -229,7 +265,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   bool resumed = false;
   if (folder.resumed()) {
     std::int64_t saved_step = -1;
-    const fs::path latest = rl::latest_checkpoint(checkpoint_dir, saved_step);
+    const fs::path latest = checkpoints.latest_intact(saved_step, [](const std::string& line) { fmt::print(stderr, "{}\n", line); });
     if (!latest.empty()) {
       state.load(latest / "state.bin");
       buffer.restore_extent(buffer_size, buffer_next);
@@ -241,7 +277,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
         for (const auto& entry : fs::directory_iterator(latest)) {
           const std::string name = entry.path().filename().string();
           if (name != "state.bin" && name != "replay.bin" && name != "episodes.csv" && name != "evaluations.csv" &&
-              name != "losses.csv")
+              name != "losses.csv" && name != "MANIFEST")
             hooks.restore_file(name, rl::read_file(entry.path()));
         }
       task_state.steps = static_cast<int>(task_steps);
@@ -251,9 +287,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       resumed = true;
       if (!run.quiet) fmt::print("resuming {} from its checkpoint at step {}\n", folder.path().string(), step);
     }
-    if (fs::is_directory(checkpoint_dir))
-      for (const auto& entry : fs::directory_iterator(checkpoint_dir))
-        if (entry.path().filename().string().rfind(".tmp_", 0) == 0) fs::remove_all(entry.path());
+    checkpoints.remove_temporaries();
   }
 
   // Deterministic evaluation of one actor: eval_episodes episodes on the evaluator's copies.
@@ -326,12 +360,20 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       next_obs_f(static_cast<std::size_t>(obs_dim));
   std::vector<double> env_action(static_cast<std::size_t>(act_dim));
   std::string diverged;  // why the run diverged, or empty
+  const std::int64_t poison_at = poison_observation_at();
+  // Both actors' parameters, checked before each evaluation (a NaN there would be evaluated otherwise).
+  auto check_actors = [&]() -> std::string {
+    for (auto [net, name] : {std::pair<rl::nn::Mlp*, const char*>{&agent.actor(), "actor"}, {&agent.actor_target(), "actor_target"}})
+      if (std::string what = not_finite_parameter(*net, name); !what.empty())
+        return fmt::format("the parameter {} at environment step {}", what, step);
+    return "";
+  };
   auto learn = [&](std::int64_t iterations) {
     const AddElapsed timing(update_seconds);
     for (std::int64_t k = 0; k < iterations && diverged.empty(); ++k) {
       buffer.sample(cfg.batch_size, replay_rng, batch);
       last_stats = agent.train(batch);
-      if (!std::isfinite(last_stats.critic_loss))
+      if (cfg.check_finite && !std::isfinite(last_stats.critic_loss))
         diverged = fmt::format("the critic loss is {} at gradient step {} (environment step {})", last_stats.critic_loss,
                                agent.iterations(), step);
       if (last_stats.actor_updated) last_actor_loss = last_stats.actor_loss;
@@ -371,6 +413,11 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     episode_return += r.reward;
     const std::vector<double>& o2 = task->observation();
     for (int i = 0; i < obs_dim; ++i) next_obs_f[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+    if (step == poison_at) next_obs_f[0] = std::numeric_limits<float>::quiet_NaN();
+    if (cfg.check_finite && diverged.empty())
+      if (const auto i = first_not_finite(next_obs_f); i >= 0)
+        diverged = fmt::format("the observation of {} has {} at entry {} after environment step {}", cfg.task,
+                               next_obs_f[static_cast<std::size_t>(i)], i, step);
     // (store): a time-limit end is not terminal, unless --timeout-terminal says so.
     const bool terminal = r.terminated || (r.truncated && cfg.timeout_terminal);
     buffer.add(obs_f, action, static_cast<float>(r.reward), next_obs_f, terminal, r.truncated);
@@ -388,11 +435,12 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       start_episode();
     }
     // (evaluate)
+    if (step % cfg.eval_freq == 0 && cfg.check_finite && diverged.empty()) diverged = check_actors();
     if (step % cfg.eval_freq == 0 && diverged.empty()) evaluate();  // a diverged actor is not evaluated
     progress.update(static_cast<std::uint64_t>(step), last_online_mean);
+    if (!diverged.empty()) break;  // the checkpoints before it are kept; none is written after it
     // (checkpoint)
     if (step % cfg.checkpoint_freq == 0 && budget_used() < cfg.total_timesteps) write_checkpoint();
-    if (!diverged.empty()) break;
     if (stop.requested() && budget_used() < cfg.total_timesteps) {
       write_checkpoint();
       progress.finish();
@@ -423,7 +471,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   if (!diverged.empty()) summary["diverged"] = diverged;  // a result, not a fault: the run is complete
   if (hooks.summary) hooks.summary(summary);
   folder.save("summary.json", summary);
-  fs::remove_all(checkpoint_dir);  // a finished run needs no checkpoint
+  if (diverged.empty()) fs::remove_all(checkpoint_dir);  // a finished run needs no checkpoint; a diverged one keeps its last good ones
   if (!diverged.empty()) throw rl::Diverged(diverged);
 }
 

@@ -14,8 +14,10 @@
 //
 // With report_episodes > eval_episodes, each evaluation runs report_episodes episodes per actor
 // (all in evaluations.csv, the reported curve); the first eval_episodes are the swap test's sample.
-// A critic loss that is not finite ends the run as diverged: outputs and summary.json are written,
-// and the program exits with code 4 (rl::kExitDiverged).
+// A NaN or infinity in an observation, a critic loss or an actor's parameters ends the run as
+// diverged (unless --no-check-finite): no evaluation or checkpoint after it, the outputs so far and
+// summary.json ("diverged": what, where) are written, the last good checkpoints are kept, and the
+// program exits with code 4 (rl::kExitDiverged).
 //
 // Outputs (docs/interfaces.md): episodes.csv, evaluations.csv, losses.csv, summary.json, and
 // checkpoints/step_<N>/ (not committed). A run killed at any moment continues with --resume from
@@ -60,7 +62,13 @@ struct LoopConfig {
   std::int64_t checkpoint_freq = 50000;    // environment steps between checkpoints
   int log_losses_every = 1000;             // gradient steps between rows of losses.csv
   std::string backend = rl::nn::kDefaultBackend;  // the network layer's matrix library (nn/backend.hpp)
+  bool check_finite = true;                // a NaN or infinity in an observation, a loss or an actor ends the run as diverged
 };
+
+// The replay buffer's capacity: buffer_size, or fewer if the run cannot store that many: its
+// training steps, plus with store_eval (and not eval_in_budget, which counts them in the steps)
+// every evaluation episode at the time limit, so that none evicts training data early.
+std::int64_t replay_capacity(const LoopConfig& cfg, int max_episode_steps);
 
 // Registers the loop's settings on the command line (flag names from docs/interfaces.md).
 void add_loop_settings(rl::Cli& cli, LoopConfig& cfg);

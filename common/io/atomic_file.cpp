@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,19 @@
 #include "core/error.hpp"
 
 namespace rl {
+
+namespace {
+// A test-only fault: RL_TEST_FAIL_WRITE=N makes the N-th write of this process fail as a full disk
+// does (ENOSPC, after the temporary file was created), so that tests can check what a run does then.
+bool injected_write_failure() {
+  static const int fail_at = [] {
+    const char* v = std::getenv("RL_TEST_FAIL_WRITE");
+    return v ? std::atoi(v) : 0;
+  }();
+  static int writes = 0;
+  return fail_at > 0 && ++writes == fail_at;
+}
+}  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
@@ -23,6 +37,11 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("create");
+  if (injected_write_failure()) {
+    ::close(fd);
+    errno = ENOSPC;
+    fail("write");
+  }
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {

@@ -8,8 +8,9 @@
 
 namespace rl {
 
-// Replaces `path` with `content` atomically. Throws std::runtime_error (naming the path and the
-// system's reason) if the folder is missing or not writable; the temporary file is removed then.
+// Replaces `path` with `content` atomically. Throws rl::IoError (naming the path and the system's
+// reason: a missing folder, no permission, a full disk) and removes the temporary file; `path` is
+// then as it was. (Tests: RL_TEST_FAIL_WRITE=N fails the N-th write of the process with ENOSPC.)
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
 // The whole content of a file. Throws UsageError naming the path if it cannot be read.

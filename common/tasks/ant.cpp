@@ -52,7 +52,8 @@ class Ant final : public MujocoTask {
     const double z = data_->qpos[2];
     r.terminated = !(finite && z >= 0.2 && z <= 1.0);
   }
-  void observe(double* obs) const override {
+  int observation_entries() const override { return model_->nq - 2 + model_->nv + 6 * model_->nbody; }
+  void observe(double* obs) const override {  // qpos without x and y, qvel, cfrc_ext clipped to [-1, 1]
     int k = 0;
     for (int i = 2; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
     for (int i = 0; i < model_->nv; ++i) obs[k++] = data_->qvel[i];

@@ -25,9 +25,11 @@ class HalfCheetah final : public MujocoTask {
     r.terms.control = -0.1 * squared_norm(action);
     r.terminated = false;
   }
-  void observe(double* obs) const override {
-    for (int i = 0; i < 8; ++i) obs[i] = data_->qpos[1 + i];
-    for (int i = 0; i < 9; ++i) obs[8 + i] = data_->qvel[i];
+  int observation_entries() const override { return model_->nq - 1 + model_->nv; }
+  void observe(double* obs) const override {  // qpos without x, then qvel
+    int k = 0;
+    for (int i = 1; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
+    for (int i = 0; i < model_->nv; ++i) obs[k++] = data_->qvel[i];
   }
 };
 

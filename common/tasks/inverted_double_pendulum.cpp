@@ -35,14 +35,14 @@ class InvertedDoublePendulum final : public MujocoTask {
     r.terms.velocity = -(1e-3 * w1 * w1 + 5e-3 * w2 * w2);
     r.terminated = y <= 1;
   }
-  void observe(double* obs) const override {
-    obs[0] = data_->qpos[0];
-    obs[1] = std::sin(data_->qpos[1]);
-    obs[2] = std::sin(data_->qpos[2]);
-    obs[3] = std::cos(data_->qpos[1]);
-    obs[4] = std::cos(data_->qpos[2]);
-    for (int i = 0; i < 3; ++i) obs[5 + i] = std::clamp(data_->qvel[i], -10.0, 10.0);
-    for (int i = 0; i < 3; ++i) obs[8 + i] = std::clamp(data_->qfrc_constraint[i], -10.0, 10.0);
+  int observation_entries() const override { return 1 + 2 * (model_->nq - 1) + 2 * model_->nv; }
+  void observe(double* obs) const override {  // the cart, sin and cos of the hinges, qvel and qfrc_constraint clipped
+    int k = 0;
+    obs[k++] = data_->qpos[0];
+    for (int i = 1; i < model_->nq; ++i) obs[k++] = std::sin(data_->qpos[i]);
+    for (int i = 1; i < model_->nq; ++i) obs[k++] = std::cos(data_->qpos[i]);
+    for (int i = 0; i < model_->nv; ++i) obs[k++] = std::clamp(data_->qvel[i], -10.0, 10.0);
+    for (int i = 0; i < model_->nv; ++i) obs[k++] = std::clamp(data_->qfrc_constraint[i], -10.0, 10.0);
   }
   int tip_ = 0;
 };

@@ -24,11 +24,11 @@ class InvertedPendulum final : public MujocoTask {
     for (int i = 0; i < 2; ++i) finite = finite && std::isfinite(data_->qpos[i]) && std::isfinite(data_->qvel[i]);
     r.terminated = !(finite && std::abs(data_->qpos[1]) <= 0.2);
   }
-  void observe(double* obs) const override {
-    obs[0] = data_->qpos[0];
-    obs[1] = data_->qpos[1];
-    obs[2] = data_->qvel[0];
-    obs[3] = data_->qvel[1];
+  int observation_entries() const override { return model_->nq + model_->nv; }
+  void observe(double* obs) const override {  // qpos, then qvel
+    int k = 0;
+    for (int i = 0; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
+    for (int i = 0; i < model_->nv; ++i) obs[k++] = data_->qvel[i];
   }
 };
 

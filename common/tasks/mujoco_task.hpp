@@ -81,6 +81,9 @@ class MujocoTask {
 
   const std::string& name() const { return name_; }
   int obs_dim() const { return obs_dim_; }
+  // The entries observe() writes, from the model's sizes; make_task checks them once against
+  // obs_dim, so that a model and its task's code that disagree fail there, naming the task.
+  virtual int observation_entries() const = 0;
   int act_dim() const;
   const std::vector<double>& act_low() const { return act_low_; }
   const std::vector<double>& act_high() const { return act_high_; }
@@ -138,6 +141,7 @@ class MujocoTask {
   virtual double progress_x() const;
   // Reward terms and termination, called after the simulator steps.
   virtual void reward_and_done(std::span<const double> action, double x_before, StepResult& result) const = 0;
+  // Writes the observation_entries() entries of the observation.
   virtual void observe(double* obs) const = 0;
   virtual bool needs_contact_forces() const { return false; }
 

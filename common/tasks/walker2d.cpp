@@ -29,9 +29,11 @@ class Walker2d final : public MujocoTask {
     // NOTE: v2 has no finiteness check here; a NaN height fails the comparisons and ends the episode.
     r.terminated = !(height > 0.8 && height < 2.0 && angle > -1.0 && angle < 1.0);
   }
-  void observe(double* obs) const override {
-    for (int i = 0; i < 8; ++i) obs[i] = data_->qpos[1 + i];
-    for (int i = 0; i < 9; ++i) obs[8 + i] = std::clamp(data_->qvel[i], -10.0, 10.0);
+  int observation_entries() const override { return model_->nq - 1 + model_->nv; }
+  void observe(double* obs) const override {  // qpos without x, then qvel clipped to [-10, 10]
+    int k = 0;
+    for (int i = 1; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
+    for (int i = 0; i < model_->nv; ++i) obs[k++] = std::clamp(data_->qvel[i], -10.0, 10.0);
   }
 };
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "06_ddpg/ddpg.hpp"
+#include "06_ddpg/train_loop.hpp"
 #include "nn/params.hpp"
 
 using ch06::Matrix;
@@ -108,5 +109,23 @@ TEST_SUITE("ch06") {
     float last = first;
     for (int k = 0; k < 50; ++k) last = ch06::actor_update(actor, adam, critic, s);
     CHECK(last < first);
+  }
+  // Not an exercise: the loop's replay capacity (issue: --store-eval evicted training data early).
+  TEST_CASE("the replay capacity covers evaluation transitions with --store-eval") {
+    ch06::LoopConfig cfg;
+    cfg.total_timesteps = 3000;
+    cfg.buffer_size = 1000000;
+    cfg.eval_freq = 1000;
+    cfg.eval_episodes = 2;
+    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000, "training alone stores at most total_timesteps transitions");
+    cfg.store_eval = true;
+    // 3000 / 1000 + 2 = 5 evaluations (step 0, three, a final one) x 2 actors x 2 episodes x 1000 steps.
+    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000 + 5 * 2 * 2 * 1000,
+                  "with --store-eval every evaluation episode may enter the buffer: none may evict training data");
+    cfg.eval_in_budget = true;
+    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000, "with --eval-in-budget the evaluation steps are in total_timesteps");
+    cfg.eval_in_budget = false;
+    cfg.buffer_size = 5000;
+    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 5000, "never more than --buffer-size");
   }
 }

@@ -200,13 +200,29 @@ foreach(exe ch06_ddpg ch07_td3)
   rl_smoke(${exe}_bad_hidden RC 2 ONE_LINE STDERR_REGEX "--hidden" ABSENT ${out}_bad COMMAND ${bin} --hidden 64,x --out ${out}_bad)
   rl_smoke(${exe}_bad_buffer RC 2 ONE_LINE STDERR_REGEX "--buffer-size" ABSENT ${out}_bad
            COMMAND ${bin} --buffer-size 10 --batch-size 64 --out ${out}_bad)
-  foreach(mode crash kill term)
+  # diskfull: the 13th write is the second checkpoint's replay.bin (config.toml, config.json, the
+  # first checkpoint's 6 files, the folder's 3 CSV copies, the second's state.bin).
+  foreach(mode crash kill term damaged damaged_all diskfull)
     add_test(NAME smoke_${exe}_resume_after_${mode}
              COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;Hopper;--total-timesteps;3000;--random-steps;500;--learning-starts;500;--eval-freq;1000;--eval-episodes;3;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
-                     -DOUT=${scratch}/${exe}_${mode} -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
+                     -DOUT=${scratch}/${exe}_${mode} -DMODE=${mode} -DFAIL_AT=13 -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
     set_tests_properties(smoke_${exe}_resume_after_${mode} PROPERTIES LABELS "smoke")
   endforeach()
 endforeach()
+# Divergence, on purpose: a NaN in the observation after step 1100 (RL_TEST_POISON_OBSERVATION_AT)
+# ends the run with exit 4 and one line naming it; summary.json says so; the checkpoints before it
+# (400, 800) are kept and none is written after it. --no-check-finite lets the NaN through.
+set(poisoned ${scratch}/ch07_poisoned)
+rl_smoke(ch07_diverged_observation RC 4 ONE_LINE
+         STDERR_REGEX "the observation of Hopper has nan at entry 0 after environment step 1100"
+         CLEAN ${poisoned} FOLDER ${poisoned} FILES summary.json episodes.csv checkpoints/step_800/MANIFEST
+         COMMAND ${CMAKE_COMMAND} -E env RL_TEST_POISON_OBSERVATION_AT=1100 $<TARGET_FILE:ch07_td3> --task Hopper ${short} --out ${poisoned} --quiet)
+rl_smoke(ch07_diverged_summary RC 0 STDOUT_REGEX "\"diverged\": \"the observation of Hopper has nan at entry 0 after environment step 1100\""
+         ABSENT ${poisoned}/checkpoints/step_1200 DEPENDS smoke_ch07_diverged_observation
+         COMMAND ${CMAKE_COMMAND} -E cat ${poisoned}/summary.json)
+rl_smoke(ch07_unchecked_nan_runs_on RC 0 CLEAN ${poisoned}_unchecked FOLDER ${poisoned}_unchecked FILES summary.json
+         COMMAND ${CMAKE_COMMAND} -E env RL_TEST_POISON_OBSERVATION_AT=1100 $<TARGET_FILE:ch07_td3> --task Hopper ${short}
+                 --no-check-finite --out ${poisoned}_unchecked --quiet)
 rl_smoke(ch06_ddpg_original RC 0 CLEAN ${scratch}/ch06_original FOLDER ${scratch}/ch06_original FILES summary.json
          COMMAND $<TARGET_FILE:ch06_ddpg> --preset ddpg-original --task InvertedPendulum ${short} --out ${scratch}/ch06_original --quiet)
 rl_smoke(ch07_td3_2018_episode_beta RC 0 CLEAN ${scratch}/ch07_2018 FOLDER ${scratch}/ch07_2018 FILES summary.json
@@ -278,10 +294,11 @@ rl_smoke(ch09_one_episode RC 2 ONE_LINE STDERR_REGEX "--eval-episodes 1" ABSENT 
          COMMAND ${bin} --eval-episodes 1 --out ${out}_bad)
 rl_smoke(ch09_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 9\\.[12] is not implemented yet" CLEAN ${scratch}/mine09
          COMMAND $<TARGET_FILE:ch09_conservative_td3_mine> ${short09} --out ${scratch}/mine09 --quiet)
-foreach(mode crash kill term)
+# diskfull: the 15th write is the second checkpoint's replay.bin (swaps.csv is one more file in each).
+foreach(mode crash kill term damaged damaged_all diskfull)
   add_test(NAME smoke_ch09_resume_after_${mode}
            COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;InvertedPendulum;--total-timesteps;4000;--random-steps;500;--learning-starts;300;--swap-start;1000;--max-steps-without-swap;1000;--eval-freq;250;--eval-episodes;5;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
-                   -DOUT=${scratch}/ch09_${mode} -DMODE=${mode} "-DEXTRA=swaps.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
+                   -DOUT=${scratch}/ch09_${mode} -DMODE=${mode} -DFAIL_AT=15 "-DEXTRA=swaps.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
   set_tests_properties(smoke_ch09_resume_after_${mode} PROPERTIES LABELS "smoke")
 endforeach()
 

@@ -3,7 +3,13 @@
 # (RL_TEST_CRASH_IN_CHECKPOINT); MODE kill: SIGKILL at arbitrary moments, resumed until it finishes;
 # MODE term: SIGTERM (as Slurm sends before a time limit or a requeue) must give a checkpoint and
 # exit code 5, and the resumed run must finish.
-# -DBIN=... -DARGS=a;b;c -DOUT=dir -DMODE=crash|kill|term
+# MODE damaged: the newest of the two kept checkpoints has a changed byte in a CSV copy; --resume
+# names it, falls back to the one before, and finishes with the same bytes. MODE damaged_all: the
+# only checkpoint has a cut replay.bin; --resume exits 2 naming the file and changes nothing.
+# MODE diskfull: a write fails as on a full disk (RL_TEST_FAIL_WRITE) during the second checkpoint;
+# the run exits 3 naming the file and the reason, the first checkpoint is intact, and --resume
+# finishes with the same bytes.
+# -DBIN=... -DARGS=a;b;c -DOUT=dir -DMODE=crash|kill|term|damaged|damaged_all|diskfull
 foreach(dir ${OUT}_reference ${OUT})
   file(REMOVE_RECURSE ${dir})
 endforeach()
@@ -24,6 +30,72 @@ if(MODE STREQUAL "crash")
   execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "the resumed run failed: ${rc}")
+  endif()
+elseif(MODE STREQUAL "damaged" OR MODE STREQUAL "damaged_all")
+  if(MODE STREQUAL "damaged")
+    set(crash_at 3)  # two complete checkpoints before it
+  else()
+    set(crash_at 2)  # one
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env RL_TEST_CRASH_IN_CHECKPOINT=${crash_at} ${BIN} ${ARGS} --out ${OUT} --quiet
+                  RESULT_VARIABLE rc OUTPUT_QUIET)
+  file(GLOB saved LIST_DIRECTORIES true ${OUT}/checkpoints/step_*)
+  list(SORT saved COMPARE NATURAL)
+  list(LENGTH saved n)
+  math(EXPR want "${crash_at} - 1")
+  if(NOT n EQUAL want)
+    message(FATAL_ERROR "expected ${want} complete checkpoints before the crash, found ${n}: ${saved}")
+  endif()
+  list(GET saved -1 newest)
+  if(MODE STREQUAL "damaged")
+    file(READ ${newest}/episodes.csv text)
+    string(LENGTH "${text}" len)
+    math(EXPR mid "${len} / 2")
+    string(SUBSTRING "${text}" 0 ${mid} head)
+    math(EXPR after "${mid} + 1")
+    string(SUBSTRING "${text}" ${after} -1 tail)
+    string(SUBSTRING "${text}" ${mid} 1 old_char)
+    if(old_char STREQUAL "7")
+      set(new_char "8")
+    else()
+      set(new_char "7")
+    endif()
+    file(WRITE ${newest}/episodes.csv "${head}${new_char}${tail}")
+    execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT err MATCHES "checkpoint [^\n]*step_[0-9]+ is damaged \\(episodes.csv: checksum mismatch")
+      message(FATAL_ERROR "a damaged newest checkpoint: expected a fall-back with 'is damaged (episodes.csv: checksum mismatch', got ${rc}: ${err}")
+    endif()
+  else()
+    file(READ ${OUT}/episodes.csv before)
+    execute_process(COMMAND truncate -s -100 ${newest}/replay.bin)
+    execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+    string(STRIP "${err}" err)
+    if(NOT rc EQUAL 2 OR NOT err MATCHES "no intact checkpoint to resume from: .*replay.bin: [0-9]+ bytes, the manifest says [0-9]+ \\(a cut file\\)" OR err MATCHES "\n")
+      message(FATAL_ERROR "the only checkpoint cut short: expected exit code 2 and one line naming replay.bin, got ${rc}: ${err}")
+    endif()
+    file(READ ${OUT}/episodes.csv after)
+    if(NOT before STREQUAL after OR NOT EXISTS ${newest}/replay.bin)
+      message(FATAL_ERROR "the refused resume changed the run folder")
+    endif()
+    return()  # nothing to compare: the run cannot continue
+  endif()
+elseif(MODE STREQUAL "diskfull")
+  # Writes: config.toml, config.json, then per checkpoint its files and MANIFEST, then the run
+  # folder's CSV copies. FAIL_AT lands in the second checkpoint.
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env RL_TEST_FAIL_WRITE=${FAIL_AT} ${BIN} ${ARGS} --out ${OUT} --quiet
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  string(STRIP "${err}" err)
+  if(NOT rc EQUAL 3 OR NOT err MATCHES "cannot write [^ ]*checkpoints/.tmp_step_[0-9]+/[a-z.]+: No space left on device" OR err MATCHES "\n")
+    message(FATAL_ERROR "a full disk in a checkpoint: expected exit code 3 and one line naming the file, got ${rc}: ${err}")
+  endif()
+  file(GLOB saved LIST_DIRECTORIES true ${OUT}/checkpoints/step_*)
+  list(LENGTH saved n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "expected the first checkpoint, intact, beside the failed second one; found: ${saved}")
+  endif()
+  execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the run resumed after the full disk failed: ${rc}: ${err}")
   endif()
 elseif(MODE STREQUAL "term")
   # SIGTERM must land before the run ends: the limit halves until it is cut short.

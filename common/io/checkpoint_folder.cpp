@@ -1,0 +1,126 @@
+// CheckpointFolder: write a checkpoint folder with its manifest, keep the newest few, and find the
+// newest one that is intact.
+#include "io/checkpoint_folder.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "io/atomic_file.hpp"
+
+namespace rl {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kManifest = "MANIFEST";
+
+std::string hash_hex(const std::string& bytes) { return fmt::format("{:016x}", fnv1a64(bytes.data(), bytes.size())); }
+
+// The step_<N> folders of `dir`, newest first.
+std::vector<std::pair<std::int64_t, fs::path>> checkpoints_in(const fs::path& dir) {
+  std::vector<std::pair<std::int64_t, fs::path>> found;
+  if (!fs::is_directory(dir)) return found;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("step_", 0) != 0 || !entry.is_directory()) continue;
+    char* end = nullptr;
+    const std::int64_t n = std::strtoll(name.c_str() + 5, &end, 10);
+    if (end && *end == '\0' && n >= 0) found.emplace_back(n, entry.path());
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  return found;
+}
+
+}  // namespace
+
+void CheckpointFolder::write(std::int64_t step, const std::function<void(const fs::path&)>& fill) const {
+  fs::create_directories(dir_);
+  const fs::path tmp = dir_ / fmt::format(".tmp_step_{}", step);
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  fill(tmp);
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(tmp))
+    if (entry.is_regular_file()) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::string manifest = fmt::format("rl-checkpoint {}\n", kFormat);
+  for (const auto& f : files) {
+    const std::string bytes = read_file(f);
+    manifest.append(fmt::format("{} {} {}\n", bytes.size(), hash_hex(bytes), f.filename().string()));
+  }
+  write_file_atomic(tmp / kManifest, manifest);
+  const fs::path final_dir = dir_ / fmt::format("step_{}", step);
+  fs::remove_all(final_dir);
+  fs::rename(tmp, final_dir);  // the checkpoint exists, complete, from here on
+  const auto all = checkpoints_in(dir_);
+  for (std::size_t i = static_cast<std::size_t>(keep_); i < all.size(); ++i) fs::remove_all(all[i].second);
+}
+
+std::string CheckpointFolder::verify(const fs::path& checkpoint) {
+  const fs::path manifest_file = checkpoint / kManifest;
+  if (!fs::exists(manifest_file)) {  // format 1: the two binary files check themselves when loaded
+    for (const char* name : {"state.bin", "replay.bin"})
+      if (!fs::exists(checkpoint / name)) return fmt::format("{}: missing", name);
+    return "";
+  }
+  std::istringstream in(read_file(manifest_file));
+  std::string magic;
+  int format = 0;
+  if (!(in >> magic >> format) || magic != "rl-checkpoint") return "MANIFEST: not a checkpoint manifest";
+  if (format > kFormat)
+    return fmt::format("MANIFEST: format {} is newer than this build reads (1 to {}); resume it with a newer build", format,
+                       kFormat);
+  std::map<std::string, bool> listed;
+  std::uint64_t size = 0;
+  std::string hash, name;
+  while (in >> size >> hash >> name) {
+    listed[name] = true;
+    const fs::path f = checkpoint / name;
+    if (!fs::exists(f)) return fmt::format("{}: missing", name);
+    const std::string bytes = read_file(f);
+    if (bytes.size() != size) return fmt::format("{}: {} bytes, the manifest says {} (a cut file)", name, bytes.size(), size);
+    if (hash_hex(bytes) != hash) return fmt::format("{}: checksum mismatch (the file was changed or damaged)", name);
+  }
+  if (!in.eof()) return "MANIFEST: a malformed line";
+  if (!listed.count("state.bin")) return "MANIFEST: lists no state.bin";
+  for (const auto& entry : fs::directory_iterator(checkpoint)) {
+    const std::string n = entry.path().filename().string();
+    if (n != kManifest && !listed.count(n)) return fmt::format("{}: not in the manifest", n);
+  }
+  return "";
+}
+
+fs::path CheckpointFolder::latest_intact(std::int64_t& step, const std::function<void(const std::string&)>& warn) const {
+  step = -1;
+  const auto all = checkpoints_in(dir_);
+  std::string newest_problem;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const auto& [n, path] = all[i];
+    const std::string problem = verify(path);
+    if (problem.empty()) {
+      step = n;
+      return path;
+    }
+    if (newest_problem.empty()) newest_problem = fmt::format("{}: {}", path.string(), problem);
+    if (warn && i + 1 < all.size())
+      warn(fmt::format("checkpoint {} is damaged ({}); trying the one before it", path.string(), problem));
+  }
+  if (!all.empty())
+    throw UsageError(fmt::format("no intact checkpoint to resume from: {} (delete the run folder to start again)",
+                                 newest_problem));
+  return {};
+}
+
+void CheckpointFolder::remove_temporaries() const {
+  if (!fs::is_directory(dir_)) return;
+  for (const auto& entry : fs::directory_iterator(dir_))
+    if (entry.path().filename().string().rfind(".tmp_", 0) == 0) fs::remove_all(entry.path());
+}
+
+}  // namespace rl
