@@ -101,6 +101,15 @@ int crash_in_checkpoint() {
   return v ? std::atoi(v) : 0;
 }
 
+// For tests: RL_TEST_TERM_IN_CHECKPOINT=k sends this process SIGTERM in the middle of its k-th
+// checkpoint and of every one after it (so the checkpoint the stop asks for gets a second signal);
+// RL_TEST_TERM_IN_FINAL_WRITE=1 sends it while the finished run writes its files.
+int term_in_checkpoint() {
+  const char* v = std::getenv("RL_TEST_TERM_IN_CHECKPOINT");
+  return v ? std::atoi(v) : 0;
+}
+bool term_in_final_write() { return std::getenv("RL_TEST_TERM_IN_FINAL_WRITE") != nullptr; }
+
 // For tests: RL_TEST_POISON_OBSERVATION_AT=N puts a NaN into entry 0 of the observation the agent
 // sees after environment step N (a poisoned sensor), to make a run diverge on purpose.
 std::int64_t poison_observation_at() {
@@ -253,6 +262,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       state.save(tmp / "state.bin");
       static int written_here = 0;
       if (++written_here == crash_in_checkpoint()) std::raise(SIGKILL);  // a kill in the middle of a checkpoint
+      if (term_in_checkpoint() > 0 && written_here >= term_in_checkpoint()) std::raise(SIGTERM);
       rl::nn::save_tensors(tmp / "replay.bin", buffer.tensors());
       save_outputs(tmp);
     });
@@ -451,6 +461,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   if (step % cfg.eval_freq != 0 && diverged.empty()) evaluate();  // the final actors, if the last step was not an evaluation
   progress.finish();
 
+  if (term_in_final_write()) std::raise(SIGTERM);  // the run is done: a stop now changes nothing
   save_outputs(folder.path());
   nlohmann::json summary;
   summary["algorithm"] = algo;

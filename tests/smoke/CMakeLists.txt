@@ -202,7 +202,7 @@ foreach(exe ch06_ddpg ch07_td3)
            COMMAND ${bin} --buffer-size 10 --batch-size 64 --out ${out}_bad)
   # diskfull: the 13th write is the second checkpoint's replay.bin (config.toml, config.json, the
   # first checkpoint's 6 files, the folder's 3 CSV copies, the second's state.bin).
-  foreach(mode crash kill term damaged damaged_all diskfull)
+  foreach(mode crash kill term damaged damaged_all diskfull term_in_checkpoint term_in_final_write)
     add_test(NAME smoke_${exe}_resume_after_${mode}
              COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;Hopper;--total-timesteps;3000;--random-steps;500;--learning-starts;500;--eval-freq;1000;--eval-episodes;3;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
                      -DOUT=${scratch}/${exe}_${mode} -DMODE=${mode} -DFAIL_AT=13 -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
@@ -295,7 +295,7 @@ rl_smoke(ch09_one_episode RC 2 ONE_LINE STDERR_REGEX "--eval-episodes 1" ABSENT 
 rl_smoke(ch09_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 9\\.[12] is not implemented yet" CLEAN ${scratch}/mine09
          COMMAND $<TARGET_FILE:ch09_conservative_td3_mine> ${short09} --out ${scratch}/mine09 --quiet)
 # diskfull: the 15th write is the second checkpoint's replay.bin (swaps.csv is one more file in each).
-foreach(mode crash kill term damaged damaged_all diskfull)
+foreach(mode crash kill term damaged damaged_all diskfull term_in_checkpoint term_in_final_write)
   add_test(NAME smoke_ch09_resume_after_${mode}
            COMMAND ${CMAKE_COMMAND} -DBIN=${bin} "-DARGS=--task;InvertedPendulum;--total-timesteps;4000;--random-steps;500;--learning-starts;300;--swap-start;1000;--max-steps-without-swap;1000;--eval-freq;250;--eval-episodes;5;--hidden;64,64;--batch-size;64;--checkpoint-freq;300"
                    -DOUT=${scratch}/ch09_${mode} -DMODE=${mode} -DFAIL_AT=15 "-DEXTRA=swaps.csv" -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)

@@ -9,7 +9,9 @@
 # MODE diskfull: a write fails as on a full disk (RL_TEST_FAIL_WRITE) during the second checkpoint;
 # the run exits 3 naming the file and the reason, the first checkpoint is intact, and --resume
 # finishes with the same bytes.
-# -DBIN=... -DARGS=a;b;c -DOUT=dir -DMODE=crash|kill|term|damaged|damaged_all|diskfull
+# MODE term_in_checkpoint, term_in_final_write: SIGTERM inside a checkpoint (twice), and while the
+# finished run writes its files.
+# -DBIN=... -DARGS=a;b;c -DOUT=dir -DMODE=crash|kill|term|damaged|damaged_all|diskfull|term_in_checkpoint|term_in_final_write
 foreach(dir ${OUT}_reference ${OUT})
   file(REMOVE_RECURSE ${dir})
 endforeach()
@@ -96,6 +98,25 @@ elseif(MODE STREQUAL "diskfull")
   execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "the run resumed after the full disk failed: ${rc}: ${err}")
+  endif()
+elseif(MODE STREQUAL "term_in_checkpoint")
+  # SIGTERM in the middle of the second checkpoint, and again in the checkpoint the stop asks for:
+  # exit 5, a complete checkpoint, and a resume to the same bytes.
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env RL_TEST_TERM_IN_CHECKPOINT=2 ${BIN} ${ARGS} --out ${OUT} --quiet
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 5 OR NOT err MATCHES "stopped: SIGTERM at step [0-9]+; checkpoint written")
+    message(FATAL_ERROR "SIGTERM inside a checkpoint: expected exit code 5 and a checkpoint, got ${rc}: ${err}")
+  endif()
+  execute_process(COMMAND ${BIN} --out ${OUT} --resume --quiet RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the run resumed after SIGTERM inside a checkpoint failed: ${rc}: ${err}")
+  endif()
+elseif(MODE STREQUAL "term_in_final_write")
+  # SIGTERM while the finished run writes its files: it finishes them (exit 0), nothing is lost.
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env RL_TEST_TERM_IN_FINAL_WRITE=1 ${BIN} ${ARGS} --out ${OUT} --quiet
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/summary.json)
+    message(FATAL_ERROR "SIGTERM during the final write: expected exit code 0 and summary.json, got ${rc}: ${err}")
   endif()
 elseif(MODE STREQUAL "term")
   # SIGTERM must land before the run ends: the limit halves until it is cut short.
