@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     const rl::Mdp mdp = cfg.task.make();
     const auto default_path = rl::default_run_path("value_iteration", cfg.task.label(), "default", run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;  // --resume of a finished run
+    rl::exit_if_dry_run(cli, run);  // every setting checked: print the config.toml, write nothing
     const auto start_time = std::chrono::steady_clock::now();
 
     // v*: Value Iteration run to (nearly) machine precision. By eq. (1.4) its own error is at most

@@ -112,6 +112,7 @@ int main(int argc, char** argv) {
     rl::nn::set_backend(cfg.backend);
     const auto default_path = rl::default_run_path("neural_networks", cfg.problem, "default", run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;  // --resume of a finished run
+    rl::exit_if_dry_run(cli, run);  // every setting checked: print the config.toml, write nothing
     const auto start_time = std::chrono::steady_clock::now();
     const auto hidden = cfg.activation == "relu" ? rl::nn::Activation::kRelu : rl::nn::Activation::kTanh;
 

@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     const auto default_path =
         rl::default_run_path("dqn", cfg.task, cfg.prioritized ? "prioritized" : "default", run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
+    rl::exit_if_dry_run(cli, run);  // every setting checked: print the config.toml, write nothing
     const auto start_time = std::chrono::steady_clock::now();
 
     // Independent streams: network initialisation, exploration, replay sampling, environment

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     cli.parse(argc, argv);
     const auto default_path = rl::default_run_path("random", cfg.task, "default", run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
+    rl::exit_if_dry_run(cli, run);  // every setting checked: print the config.toml, write nothing
     const auto start = std::chrono::steady_clock::now();
 
     const std::vector<std::string> tasks =

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     cli.parse(argc, argv);
     const auto default_path = rl::default_run_path("random_walk", fmt::format("bins{}", cfg.bins), "default", run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
+    rl::exit_if_dry_run(cli, run);  // every setting checked: print the config.toml, write nothing
     const auto start = std::chrono::steady_clock::now();
 
     rl::CsvTable table({"q", "bin", "closed_form", "power_iteration", "simulation", "paper_as_printed"});

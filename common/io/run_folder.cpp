@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <system_error>
 
 #include "core/error.hpp"
@@ -60,6 +61,8 @@ bool RunFolder::finished_already(const RunOptions& run, const std::filesystem::p
 RunFolder RunFolder::open(const Cli& cli, const RunOptions& run, const std::filesystem::path& default_path,
                           int threads, const nlohmann::json& extra) {
   namespace fs = std::filesystem;
+  if (run.dry_run)  // a program that forgot rl::exit_if_dry_run: never write a run under --dry-run
+    throw std::logic_error("--dry-run reached RunFolder::open; the program must call rl::exit_if_dry_run before its work");
   (void)preflight(run, default_path);
   const fs::path path = run.out.empty() ? default_path : run.out;
   if (run.resume) return RunFolder(path, true);

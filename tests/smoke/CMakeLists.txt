@@ -375,6 +375,10 @@ rl_smoke(ch10_run_hours_none_fit RC 0 STDOUT_REGEX "4 runs not started: by their
          CLEAN ${ch10_out}/hours COMMAND ${ch10} run figure1 --scale smoke --hours 0.00001 --out ${ch10_out}/hours)
 rl_smoke(ch10_power RC 0 STDOUT_REGEX "\\| 0.0 \\| 0.500 \\| .*\\| 4.0 \\| 0.998 \\|" COMMAND ${ch10} power --trials 50)
 rl_smoke(ch10_power_bad_seeds RC 2 ONE_LINE STDERR_REGEX "--seeds: Value 1 not in range 2 to 100" COMMAND ${ch10} power --seeds 1)
+# Every committed config.toml under figures/data/ is accepted by the build (--config ... --dry-run).
+add_test(NAME smoke_committed_configs_accepted
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/smoke/configs_accepted.sh $<TARGET_FILE_DIR:ch07_td3> ${CMAKE_SOURCE_DIR}/figures/data)
+set_tests_properties(smoke_committed_configs_accepted PROPERTIES LABELS "smoke")
 # The committed here-scale sweeps (issue #11): their results/ are what collect makes of their runs.
 add_test(NAME smoke_ch10_committed_results_here
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${CMAKE_SOURCE_DIR}/figures/data/ch10 here figure3 figure4)
