@@ -75,11 +75,18 @@ struct TaskRow {
   std::string cells;  // the markdown cells after the task
 };
 
+std::size_t g_planned = 0;  // the seeds a verdict needs on each side (judge_claims sets it)
+
+std::string incomplete(std::size_t nx, std::size_t ny) {
+  return fmt::format("incomplete ({} and {} of {} seeds)", nx, ny, g_planned);
+}
+
 TaskRow compare_on_task(const Comparison& c, const std::string& task, const std::vector<SeedFacts>& x,
                         const std::vector<SeedFacts>& y) {
   TaskRow row;
   row.task = task;
-  const Verdict all = judge(c.values(x, task), c.values(y, task), c.higher);
+  Verdict all = judge(c.values(x, task), c.values(y, task), c.higher);
+  if (x.size() < g_planned || y.size() < g_planned) all.word = incomplete(x.size(), y.size());
   row.word = all.word;
   const auto x_ok = without_failed(x), y_ok = without_failed(y);
   row.word_without_failed = "(no failed seed)";
@@ -114,7 +121,7 @@ std::string variant_of(const Experiment& e, const std::string& configuration) {
 
 // One claim judged on several tasks: a table, and the count of tasks it is reproduced on.
 struct ClaimTable {
-  int reproduced = 0, judged = 0;
+  int reproduced = 0, judged = 0, incomplete = 0;
   std::string markdown;
   nlohmann::json per_task = nlohmann::json::array();
 };
@@ -134,6 +141,7 @@ ClaimTable claim_table(const Comparison& c, const std::vector<std::string>& task
     row.json["shows"] = shows;
     ++t.judged;
     if (row.word == "reproduced") ++t.reproduced;
+    if (row.word.rfind("incomplete", 0) == 0) ++t.incomplete;
     t.per_task.push_back(row.json);
     const auto bar = row.cells.find(" | ");
     t.markdown.append(fmt::format("| {} | {} | {} | {} |\n", task, row.cells.substr(0, bar), shows, row.cells.substr(bar + 3)));
@@ -149,8 +157,9 @@ std::string mean_text(const std::vector<double>& v, int digits = 1) {
 
 }  // namespace
 
-ClaimsReport judge_claims(const Experiment& e, const Facts& f) {
+ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t planned_seeds) {
   ClaimsReport r;
+  g_planned = planned_seeds;
   auto threshold = [&](const std::string& task) { return e.thresholds.count(task) ? e.thresholds.at(task) : std::nan(""); };
   auto drops = [&](const std::vector<SeedFacts>& seeds, const std::string& task) {
     return each(seeds, [&](const SeedFacts& s) {
@@ -180,6 +189,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f) {
       const std::int64_t steps = ys->front().total_timesteps;
       std::string word = steps != pub.steps ? fmt::format("needs {} steps", pub.steps)
                          : ci.estimate >= 0.5 * pub.mean ? "sound" : "below half: a bug to find";
+      if (ys->size() < g_planned) word += fmt::format(" (so far: {} of {} seeds)", ys->size(), g_planned);
       baseline.push_back({{"task", task}, {"steps", steps}, {"final", interval_json(ci)}, {"published_steps", pub.steps},
                           {"published_mean", pub.mean}, {"verdict", word}});
       md.append(fmt::format("| {} | {} | {} | {:.0f} ({}) | {} | {} |\n", task, steps, interval_text(ci, 1), pub.mean, pub.steps,
@@ -191,7 +201,8 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f) {
                        const std::vector<std::string>& tasks, int needed, const auto& summary) {
       ClaimTable t = claim_table(c, tasks, f, x, y, summary);
       const bool yes = t.judged == static_cast<int>(tasks.size()) && t.reproduced >= needed;
-      const std::string word = yes ? "reproduced" : "not reproduced";
+      std::string word = yes ? "reproduced" : "not reproduced";
+      if (!yes && (t.incomplete > 0 || t.judged < static_cast<int>(tasks.size()))) word = "incomplete";
       md.append(fmt::format("\n## {}\n\n{}\n**{}**: reproduced on {} of {} tasks; the rule needs {}.\n", title, t.markdown, word,
                             t.reproduced, t.judged, needed));
       r.json[key] = {{"claim", title}, {"statistic", c.statistic}, {"per_task", t.per_task}, {"tasks_reproduced", t.reproduced},
@@ -264,13 +275,17 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f) {
           p_text = interval_text(v.p);
           p = interval_json(v.p);
         }
+        if (xs->size() < g_planned || ys->size() < g_planned) word = incomplete(xs->size(), ys->size());
         if (word == "reproduced") ++reproduced;
         per_task.push_back({{"task", task}, {"seeds_reached_x", rx.size()}, {"seeds_reached_y", ry.size()},
                             {"drops_x", dx}, {"later_evaluations_x", lx}, {"drops_y", dy}, {"later_evaluations_y", ly},
                             {"p", p}, {"verdict", word}});
         md.append(fmt::format("| {} | {} / {} | {}/{} / {}/{} | {} | {} |\n", task, rx.size(), ry.size(), dx, lx, dy, ly, p_text, word));
       }
-      const std::string word = judged == 2 && reproduced == 2 ? "reproduced" : "not reproduced";
+      std::string word = judged == 2 && reproduced == 2 ? "reproduced" : "not reproduced";
+      if (word != "reproduced" && judged < 2) word = "incomplete";
+      for (const auto& t : per_task)
+        if (word != "reproduced" && t["verdict"].get<std::string>().rfind("incomplete", 0) == 0) word = "incomplete";
       md.append(fmt::format("\n**{}**: reproduced on {} of {} tasks; the rule needs both.\n", word, reproduced, judged));
       r.json["claim3"] = {{"per_task", per_task}, {"tasks_reproduced", reproduced}, {"verdict", word}};
     }
@@ -292,7 +307,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f) {
         md.append(fmt::format("| {} | {} | {:.1f} | {} | {} |\n", s.seed, s.failed ? "yes" : "no", final_of(s),
                               s.last_swap < 0 ? "none" : std::to_string(s.last_swap), is_stuck ? "yes" : "no"));
       }
-      const std::string word = stuck > 0 ? "reproduced" : "not shown";
+      const std::string word = stuck > 0 ? "reproduced" : xs->size() < g_planned ? incomplete(xs->size(), g_planned) : "not shown";
       md.append(fmt::format("\n**{}**: {} stuck seed(s); the best seed ends at {:.1f}, half of it is {:.1f}.\n", word, stuck, best,
                             0.5 * best));
       r.json["claim4"] = {{"seeds", seeds}, {"best_final", best}, {"stuck", stuck}, {"verdict", word}};

@@ -319,7 +319,7 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     if (auto p = improvement(finals_ok); !p.is_null()) results["probability_of_improvement_without_failed"] = p;
 
   // The paper's claims (Section 5.3), judged by the rules fixed before the runs were collected.
-  const ClaimsReport claims = judge_claims(e, facts);
+  const ClaimsReport claims = judge_claims(e, facts, e.scales.at(scale).seeds.size());
   if (!claims.markdown.empty()) {
     results["claims"] = claims.json;
     rl::write_file_atomic(out / "claims.md", claims.markdown);
