@@ -374,6 +374,8 @@ RunState run_state(const Run& run, const fs::path& sweep) {
     s.state = "done";
     if (summary.contains("best_eval_online") && summary["best_eval_online"].is_number())
       s.detail = fmt::format("best online evaluation {:.1f}", summary["best_eval_online"].get<double>());
+    if (summary.contains("wall_seconds") && summary["wall_seconds"].is_number())
+      s.detail.append(fmt::format("{}{:.0f} s", s.detail.empty() ? "" : "; ", summary["wall_seconds"].get<double>()));
     return s;
   }
   const fs::path running = log_file(sweep, run, ".running");
