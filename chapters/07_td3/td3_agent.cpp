@@ -27,7 +27,7 @@ Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, rl::Rng& init_rng, r
       critic2_target_(critic1_),
       actor_adam_(actor_.parameters().size(), ch06::adam_config(config.base.actor_learning_rate)),
       critic1_opt_(critic1_, ch06::adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
-      critic2_opt_(critic1_, ch06::adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
+      critic2_opt_(critic2_, ch06::adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
       noise_rng_(noise_rng) {
   ch06::init_critic(critic1_, config.base.init, init_rng);
   ch06::init_critic(critic2_, config.base.init, init_rng);  // independent of critic 1

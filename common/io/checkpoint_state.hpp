@@ -23,7 +23,6 @@ namespace rl {
 
 class CheckpointState {
  public:
-  void tensor(nn::NamedTensor t) { tensors_.push_back(std::move(t)); }
   void i64(const std::string& name, std::int64_t& x) { tensors_.push_back(nn::scalar(name, x)); }
   // Doubles and other 8-byte values travel as int64 bit patterns, so they come back exactly.
   void f64(const std::string& name, double& x) { words(name, &x, 1); }
@@ -59,9 +58,6 @@ class CheckpointState {
   void adam(nn::Adam& adam, const std::string& prefix) {
     for (auto& t : nn::optimizer_tensors(adam, prefix)) tensors_.push_back(std::move(t));
   }
-  // Runs after a successful load (for derived values that must be rebuilt).
-  void after_load(std::function<void()> f) { post_.push_back(std::move(f)); }
-
   void save(const std::filesystem::path& path) {
     for (auto& f : pre_) f();
     nn::save_tensors(path, tensors_);
