@@ -182,8 +182,13 @@ void freeze(const std::vector<Run>& runs, const fs::path& root, const fs::path& 
     fs::copy_file(bin / exe, tmp, fs::copy_options::overwrite_existing);
     fs::rename(tmp, to);
   }
-  if (!fs::exists(root / "bin" / "REVISION"))
-    rl::write_file_atomic(root / "bin" / "REVISION", rl::build_info().value("git_revision", "unknown") + "\n");
+  const std::string revision = rl::build_info().value("git_revision", "unknown");
+  if (!fs::exists(root / "bin" / "REVISION")) {
+    rl::write_file_atomic(root / "bin" / "REVISION", revision + "\n");
+  } else if (const std::string frozen = rl::read_file(root / "bin" / "REVISION"); frozen != revision + "\n") {
+    fmt::print("note: the runs use the binaries frozen in {} at revision {}, not this build ({}); for this build's "
+               "binaries use another --out\n", (root / "bin").string(), frozen.substr(0, frozen.find('\n')), revision);
+  }
 
   nlohmann::json plan = nlohmann::json::array();
   std::string tsv;
