@@ -28,10 +28,11 @@ Broken anchor: [bad](docs/notes.md#no-such-heading), and in this file [bad](#gui
 Missing path: `bash src/missing.sh`.
 Outside: [up](../elsewhere.md).
 Not added: [new](docs/untracked.md).
+Functions: `main()` and `rl::helper()` are in the sources, `std::sort()` is a library's, `gone_function()` is nowhere.
 ]=])
 file(WRITE "${repo}/docs/notes.md" "# The notes\n\nBack to the [guide](../README.md#guide).\n")
 set(outside "shar")
-file(WRITE "${repo}/src/main.cpp" "// The paper is in ../${outside}ed/paper.\nint main() { return 0; }\n")
+file(WRITE "${repo}/src/main.cpp" "// The paper is in ../${outside}ed/paper.\nint helper() { return 0; }\nint main() { return helper(); }\n")
 file(WRITE "${repo}/src/run.sh" "echo run\n")
 execute_process(COMMAND git init -q WORKING_DIRECTORY "${repo}" RESULT_VARIABLE rc)
 execute_process(COMMAND git add -A WORKING_DIRECTORY "${repo}" RESULT_VARIABLE rc2)
@@ -51,6 +52,7 @@ set(expected
   "README.md:19: `bash src/missing.sh`: src/missing.sh does not exist"
   "README.md:20: link (../elsewhere.md) leads outside the repository"
   "README.md:21: link (docs/untracked.md): docs/untracked.md is not tracked by git"
+  "README.md:22: `gone_function()`: no function gone_function is called or defined in the project's C++ sources"
   "src/main.cpp:1: names ${outside}ed/, a folder outside the repository")
 foreach(line IN LISTS expected)
   string(FIND "${out}" "${line}" at)

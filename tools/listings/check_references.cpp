@@ -327,6 +327,33 @@ struct Checker {
   // Backticked paths that are not tracked, to ask git whether it ignores them.
   std::vector<Problem> untracked_paths;
   std::vector<std::string> untracked_words;
+  // Backticked calls, `name()` or `ns::Class::name()`, and the names called or defined in the C++ sources.
+  std::vector<std::pair<Problem, std::string>> function_spans;
+  std::set<std::string> source_functions;
+  int functions = 0;
+
+  // A code span that is one function named with empty parentheses: its last name; else "".
+  static std::string function_name(const std::string& span) {
+    static const std::regex call(R"(^((?:[A-Za-z_][A-Za-z0-9_]*::)*)(~?[A-Za-z_][A-Za-z0-9_]*)\(\)$)");
+    std::smatch m;
+    if (!std::regex_match(span, m, call)) return "";
+    for (const char* outside : {"std::", "Eigen::", "boost::", "CLI::", "fmt::", "nlohmann::", "toml::", "doctest::"})
+      if (m[1].str().rfind(outside, 0) == 0) return "";  // a library's function, not the project's
+    return m[2].str();
+  }
+
+  void read_source(const std::string& text) {
+    static const std::regex name(R"(([A-Za-z_][A-Za-z0-9_]*)\s*\()");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), name); it != std::sregex_iterator(); ++it)
+      source_functions.insert((*it)[1].str());
+  }
+
+  void report_functions() {
+    for (const auto& [p, name] : function_spans)
+      if (!source_functions.count(name.front() == '~' ? name.substr(1) : name))
+        problems.push_back({p.file, p.line, fmt::format("{}: no function {} is called or defined in the project's C++ "
+                                                        "sources (renamed or removed?)", p.what, name)});
+  }
 
   const std::set<std::string>& anchors_of(const std::string& md) {
     auto it = anchor_cache.find(md);
@@ -361,6 +388,11 @@ struct Checker {
   }
 
   void check_code_span(const std::string& md, int line, const std::string& span) {
+    if (const std::string f = function_name(span); !f.empty()) {
+      ++functions;
+      function_spans.push_back({{md, line, "`" + span + "`"}, f});
+      return;
+    }
     std::istringstream words(span);
     for (std::string w; words >> w;) {
       const std::string p = path_word(w, top_folders);
@@ -468,13 +500,16 @@ int main(int argc, char** argv) try {
       c.check_markdown(f, text);
     }
     c.check_outside(f, text);
+    const std::string ext = fs::path(f).extension().string();
+    if (ext == ".cpp" || ext == ".hpp" || ext == ".h") c.read_source(text);
   }
+  c.report_functions();
   if (!c.report_unignored()) return 2;
   std::stable_sort(c.problems.begin(), c.problems.end(),
                    [](const Problem& a, const Problem& b) { return a.file != b.file ? a.file < b.file : a.line < b.line; });
   for (const Problem& p : c.problems) fmt::print("{}:{}: {}\n", p.file, p.line, p.what);
-  fmt::print("check_references: {} tracked files, {} Markdown; {} links, {} backticked paths; {} problems\n", files.size(),
-             markdown, c.links, c.paths, c.problems.size());
+  fmt::print("check_references: {} tracked files, {} Markdown; {} links, {} backticked paths, {} backticked functions; "
+             "{} problems\n", files.size(), markdown, c.links, c.paths, c.functions, c.problems.size());
   return c.problems.empty() ? 0 : 1;
 } catch (const std::exception& e) {  // git could not be started
   fmt::print(stderr, "check_references: {}\n", e.what());
