@@ -77,7 +77,12 @@ rl_smoke(ch01_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 1\\.[0-9
 
 # The tools.
 rl_smoke(check_list RC 1 STDERR_REGEX "^$" COMMAND $<TARGET_FILE:check> --no-build)
-rl_smoke(check_hint RC 0 COMMAND $<TARGET_FILE:check> hint 1.1)
+# One hint per call, remembered in the build folder; --all shows them all.
+rl_smoke(check_hint RC 0 STDOUT_REGEX "hint 1 of [0-9]+: .*check hint 1.1 again for the next one" CLEAN ${scratch}/hints
+         COMMAND $<TARGET_FILE:check> hint 1.1 --build-dir ${scratch}/hints)
+rl_smoke(check_hint_next RC 0 STDOUT_REGEX "hint 1 of [0-9]+: .*hint 2 of [0-9]+: " DEPENDS smoke_check_hint
+         COMMAND $<TARGET_FILE:check> hint 1.1 --build-dir ${scratch}/hints)
+rl_smoke(check_hint_all RC 0 STDOUT_REGEX "hint 1 of [0-9]+: .*hint 2 of [0-9]+: " CLEAN ${scratch}/hints_all COMMAND $<TARGET_FILE:check> hint 1.1 --all --build-dir ${scratch}/hints_all)
 rl_smoke(check_bad_id RC 2 ONE_LINE STDERR_REGEX "9.9" COMMAND $<TARGET_FILE:check> 9.9 --no-build)
 
 # The README's two commands and .ci/run agree.

@@ -2,7 +2,8 @@
 //   check                  list every exercise: passing, failing or not started
 //   check 1.2              build and run the tests of exercise 1.2 against your exercises/ code
 //   check 01               ... of every exercise of chapter 01
-//   check hint 1.2         show the hints of exercise 1.2 (only when you ask)
+//   check hint 1.2         the next hint of exercise 1.2, one per call (from the idea to near-code)
+//   check hint 1.2 --all   every hint of exercise 1.2
 // Maintainers: `check --solutions` runs the same tests against solutions/ (all must pass);
 // `check --shipped` verifies that, as shipped, every exercise has at least one failing test.
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 #include "exercises/markers.hpp"
 #include "io/cli.hpp"
 #include "io/process.hpp"
@@ -99,13 +101,14 @@ int main(int argc, char** argv) {
     Checker checker;
     checker.build_dir = RL_BINARY_DIR;
     fs::path root = RL_SOURCE_DIR;
-    bool shipped = false, no_build = false;
+    bool shipped = false, no_build = false, all_hints = false;
     cli.app().add_option("what", args, "nothing (list), an exercise id (1.2), a chapter (01), or: hint <id>");
     cli.app().add_option("--build-dir", checker.build_dir, "the build folder")->capture_default_str();
     cli.app().add_option("--root", root, "project root")->check(CLI::ExistingDirectory)->capture_default_str();
     cli.app().add_flag("--solutions", checker.solutions, "run the tests against solutions/ (maintainers)");
     cli.app().add_flag("--shipped", shipped, "verify every exercise fails as shipped (maintainers; with --solutions: passes)");
     cli.app().add_flag("--no-build", no_build, "do not rebuild before testing");
+    cli.app().add_flag("--all", all_hints, "with hint: show every hint at once");
     cli.parse(argc, argv);
     checker.build = !no_build;
 
@@ -114,8 +117,30 @@ int main(int argc, char** argv) {
       for (const auto& e : all) {
         if (e.id != args[1]) continue;
         fmt::print("Exercise {}: {}\n", e.id, e.title);
-        if (e.hints.empty()) fmt::print("  (no hints for this one; the chapter README explains the equation)\n");
-        for (const auto& h : e.hints) fmt::print("  - {}\n", h);
+        if (e.hints.empty()) {
+          fmt::print("  (no hints for this one; the chapter README explains the equation)\n");
+          return 0;
+        }
+        // How many hints were shown so far, per exercise: one line "ID COUNT" each, in the build folder.
+        const fs::path state = fs::path(checker.build_dir) / "check_hints.txt";
+        std::map<std::string, std::size_t> shown;
+        if (fs::exists(state)) {
+          std::istringstream in(rl::read_file(state));
+          std::string id;
+          std::size_t n = 0;
+          while (in >> id >> n) shown[id] = n;
+        }
+        const std::size_t n = all_hints ? e.hints.size() : std::min(shown[e.id] + 1, e.hints.size());
+        for (std::size_t k = 0; k < n; ++k) fmt::print("  hint {} of {}: {}\n", k + 1, e.hints.size(), e.hints[k]);
+        shown[e.id] = std::max(shown[e.id], n);
+        std::string text;
+        for (const auto& [id, count] : shown) text.append(fmt::format("{} {}\n", id, count));
+        fs::create_directories(state.parent_path());
+        rl::write_file_atomic(state, text);
+        if (n < e.hints.size())
+          fmt::print("  (check hint {} again for the next one; --all for all {})\n", e.id, e.hints.size());
+        else if (!all_hints)
+          fmt::print("  (that was the last hint)\n");
         return 0;
       }
       throw rl::UsageError("hint: no exercise '" + args[1] + "'; run check to list them");
