@@ -28,9 +28,31 @@ rl::Mdp stochastic_two_state() {
   return m;
 }
 
+// State 0: stay (reward 1). State 1: go to state 0 (reward 0). One action each. A sweep in state
+// order updates v(0) first, so an in-place sweep (Gauss-Seidel) already uses the new v(0) in state
+// 1, and a sweep from the old values (Jacobi) does not: after one sweep from 0 they differ.
+rl::Mdp back_to_zero() {
+  rl::Mdp m;
+  m.name = "back_to_zero";
+  m.n_states = 2;
+  m.n_actions = 1;
+  m.outcomes = {{{0, 1.0, 1.0}}, {{0, 1.0, 0.0}}};
+  m.terminal = {false, false};
+  return m;
+}
+
 }  // namespace
 
 TEST_SUITE("ch02") {
+  TEST_CASE("2.1 one sweep updates in place: a state sees the values already updated in this sweep") {
+    const auto r = ch02::evaluate_policy_iterative(back_to_zero(), {0, 0}, 0.9, 1e-12, 1, Vector::Zero(2));
+    REQUIRE(r.sweeps == 1);
+    CHECK_MESSAGE(std::abs(r.v(0) - 1.0) < 1e-12, "v(0) = 1 + 0.9 * v(0) with v(0) = 0 before the sweep: 1");
+    CHECK_MESSAGE(std::abs(r.v(1) - 0.9) < 1e-12,
+                  "v(1) = 0 + 0.9 * v(0) with the v(0) = 1 of this sweep: 0.9; 0 means the sweep read the old values "
+                  "(Jacobi), but Algorithm 3 updates v in place");
+  }
+
   TEST_CASE("2.1 iterative policy evaluation matches the closed form") {
     const auto r = ch02::evaluate_policy_iterative(stochastic_two_state(), {0, 0}, 0.9, 1e-12, 100000, Vector::Zero(2));
     CHECK(std::abs(r.v(1) - 20.0) < 1e-9);
