@@ -481,7 +481,11 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
   summary["evaluation_seconds"] = eval_seconds;
   if (!diverged.empty()) summary["diverged"] = diverged;  // a result, not a fault: the run is complete
   if (hooks.summary) hooks.summary(summary);
-  folder.save("summary.json", summary);
+  if (diverged.empty()) {  // the final policies, to watch or evaluate again (nn/serialize.hpp's format)
+    rl::nn::save_tensors(folder.file("actor.bin"), rl::nn::network_tensors(agent.actor(), "actor."));
+    rl::nn::save_tensors(folder.file("actor_target.bin"), rl::nn::network_tensors(agent.actor_target(), "actor_target."));
+  }
+  folder.save("summary.json", summary);  // last: it marks the run complete
   if (diverged.empty()) fs::remove_all(checkpoint_dir);  // a finished run needs no checkpoint; a diverged one keeps its last good ones
   if (!diverged.empty()) throw rl::Diverged(diverged);
 }

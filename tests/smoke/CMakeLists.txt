@@ -190,6 +190,7 @@ foreach(exe ch06_ddpg ch07_td3)
   set(out ${scratch}/${exe})
   rl_smoke(${exe}_help RC 0 STDOUT_REGEX "--preset" COMMAND ${bin} --help)
   rl_smoke(${exe}_run RC 0 CLEAN ${out} FOLDER ${out} FILES episodes.csv evaluations.csv losses.csv summary.json config.toml
+           actor.bin actor_target.bin
            COMMAND ${bin} --task Hopper ${short} --out ${out} --quiet)
   rl_smoke(${exe}_config_reproduces RC 0 CLEAN ${out}_again FOLDER ${out}_again FILES episodes.csv evaluations.csv losses.csv
            SAME_AS ${out} DEPENDS smoke_${exe}_run COMMAND ${bin} --config ${out}/config.toml --out ${out}_again --quiet)
