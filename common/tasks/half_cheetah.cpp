@@ -26,11 +26,7 @@ class HalfCheetah final : public MujocoTask {
     r.terminated = false;
   }
   int observation_entries() const override { return model_->nq - 1 + model_->nv; }
-  void observe(double* obs) const override {  // qpos without x, then qvel
-    int k = 0;
-    for (int i = 1; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
-    for (int i = 0; i < model_->nv; ++i) obs[k++] = data_->qvel[i];
-  }
+  void observe(double* obs) const override { observe_qpos_qvel(obs, 1, 0.0); }  // qpos without x, then qvel
 };
 
 }  // namespace

@@ -26,11 +26,7 @@ class Hopper final : public MujocoTask {
     r.terminated = ch05::hopper_terminated({data_->qpos, 6}, {data_->qvel, 6});
   }
   int observation_entries() const override { return model_->nq - 1 + model_->nv; }
-  void observe(double* obs) const override {  // qpos without x, then qvel clipped to [-10, 10]
-    int k = 0;
-    for (int i = 1; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
-    for (int i = 0; i < model_->nv; ++i) obs[k++] = std::clamp(data_->qvel[i], -10.0, 10.0);
-  }
+  void observe(double* obs) const override { observe_qpos_qvel(obs, 1, 10.0); }  // qpos without x, then qvel clipped to [-10, 10]
 };
 
 }  // namespace

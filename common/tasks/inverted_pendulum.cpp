@@ -25,11 +25,7 @@ class InvertedPendulum final : public MujocoTask {
     r.terminated = !(finite && std::abs(data_->qpos[1]) <= 0.2);
   }
   int observation_entries() const override { return model_->nq + model_->nv; }
-  void observe(double* obs) const override {  // qpos, then qvel
-    int k = 0;
-    for (int i = 0; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
-    for (int i = 0; i < model_->nv; ++i) obs[k++] = data_->qvel[i];
-  }
+  void observe(double* obs) const override { observe_qpos_qvel(obs, 0, 0.0); }  // qpos, then qvel
 };
 
 }  // namespace

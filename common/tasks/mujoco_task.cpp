@@ -1,6 +1,7 @@
 // The shared part of the six MuJoCo tasks: loading, reset, stepping, the time limit, state.
 #include "tasks/mujoco_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -82,6 +83,12 @@ int MujocoTask::act_dim() const { return model_->nu; }
 double MujocoTask::timestep() const { return model_->opt.timestep; }
 
 double MujocoTask::progress_x() const { return data_->qpos[0]; }
+
+void MujocoTask::observe_qpos_qvel(double* obs, int first, double clip) const {
+  int k = 0;
+  for (int i = first; i < model_->nq; ++i) obs[k++] = data_->qpos[i];
+  for (int i = 0; i < model_->nv; ++i) obs[k++] = clip > 0 ? std::clamp(data_->qvel[i], -clip, clip) : data_->qvel[i];
+}
 
 void MujocoTask::reset(Rng& rng) {
   const mjModel* m = model_.get();

@@ -147,6 +147,9 @@ class MujocoTask {
 
   // Helpers for subclasses.
   static double squared_norm(std::span<const double> a);
+  // The observation of four of the tasks: qpos from index `first` on, then qvel, clipped to
+  // [-clip, clip] when clip > 0; nq - first + nv entries.
+  void observe_qpos_qvel(double* obs, int first, double clip) const;
   int body_id(const char* name) const;
   int site_id(const char* name) const;
 
