@@ -47,6 +47,6 @@ do for [t in tasks] {
       }
     }
   }
-  if (cmd ne "") { eval("plot ".cmd) } else { set label 1 "no runs" at graph 0.5, 0.5 center; plot NaN notitle; unset label 1 }
+  if (cmd ne "") { eval("plot ".cmd) } else { set label 1 "no runs yet" at graph 0.5, 0.5 center; unset key; plot [0:1] [0:1] -1 notitle; unset label 1; set key bottom right font ",8" }
 }
 unset multiplot
