@@ -373,6 +373,10 @@ set_tests_properties(smoke_ch10_figure4_smoke smoke_ch10_remedies_smoke PROPERTI
 add_test(NAME smoke_ch10_export_collect_same
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${ch10_out} smoke figure3 figure4)
 set_tests_properties(smoke_ch10_export_collect_same PROPERTIES LABELS "smoke" DEPENDS "smoke_ch10_figure3_smoke;smoke_ch10_figure4_smoke")
+# A partial sweep (one run of figure1: no InvertedPendulum run yet) is collected, and its figure drawn.
+add_test(NAME smoke_ch10_partial_sweep_figures
+         COMMAND bash -c "rm -rf ${ch10_out}/partial && ${ch10} run figure1 --scale smoke --backend slurm --dry-run --out ${ch10_out}/partial > /dev/null && ${ch10} exec figure1 --scale smoke --index 0 --out ${ch10_out}/partial > /dev/null && out=$(${ch10} collect figure1 --scale smoke --out ${ch10_out}/partial) && echo \"$out\" && grep -q 'collected 1 of 4 runs' <<< \"$out\" && ! grep -q 'was not drawn' <<< \"$out\"")
+set_tests_properties(smoke_ch10_partial_sweep_figures PROPERTIES LABELS "smoke")
 # An exported run does not change: a second export over a changed file is refused.
 rl_smoke(ch10_export_refuses_changed RC 2 ONE_LINE STDERR_REGEX "exists with other bytes than .*an exported run does not change"
          DEPENDS smoke_ch10_figure4_smoke
