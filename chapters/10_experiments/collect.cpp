@@ -143,7 +143,13 @@ void plot(const std::string& script, const std::vector<std::pair<std::string, st
   const fs::path source = fs::path(RL_SOURCE_DIR);
   const rl::CommandOutput r = rl::run_command(fmt::format("cd {} && gnuplot -e {} figures/{}", rl::shell_quote(source.string()),
                                                           rl::shell_quote(e), script));
-  if (r.status != 0) fmt::print("note: {} was not drawn (gnuplot: {})\n", png.string(), r.text.substr(0, r.text.find('\n')));
+  if (r.status != 0) {  // gnuplot's message: its last non-empty line says what went wrong
+    std::istringstream in(r.text);
+    std::string line, why;
+    while (std::getline(in, line))
+      if (line.find_first_not_of(" \t^") != std::string::npos) why = line;
+    fmt::print("note: {} was not drawn (gnuplot: {})\n", png.string(), why);
+  }
 }
 
 }  // namespace
