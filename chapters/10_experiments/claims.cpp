@@ -307,7 +307,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
         md.append(fmt::format("| {} | {} | {:.1f} | {} | {} |\n", s.seed, s.failed ? "yes" : "no", final_of(s),
                               s.last_swap < 0 ? "none" : std::to_string(s.last_swap), is_stuck ? "yes" : "no"));
       }
-      const std::string word = stuck > 0 ? "reproduced" : xs->size() < g_planned ? incomplete(xs->size(), g_planned) : "not shown";
+      const std::string word = stuck > 0 ? "reproduced" : xs->size() < g_planned ? fmt::format("incomplete ({} of {} seeds)", xs->size(), g_planned) : "not shown";
       md.append(fmt::format("\n**{}**: {} stuck seed(s); the best seed ends at {:.1f}, half of it is {:.1f}.\n", word, stuck, best,
                             0.5 * best));
       r.json["claim4"] = {{"seeds", seeds}, {"best_final", best}, {"stuck", stuck}, {"verdict", word}};
