@@ -21,7 +21,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/build_info.hpp"
-#include "io/run_folder.hpp"
+#include "io/checkpoint_folder.hpp"
 
 namespace ch10 {
 namespace fs = std::filesystem;
@@ -258,7 +258,7 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (fs::exists(runs[i].dir / "summary.json")) continue;
     ++unfinished;
-    if (o.seeds.empty() || std::find(o.seeds.begin(), o.seeds.end(), runs[i].seed) != o.seeds.end()) pending.push_back(i);
+    if (o.selects(runs[i].seed)) pending.push_back(i);
   }
   fmt::print("{} runs, {} complete, {} to run{}, {} at a time{}\n", runs.size(), runs.size() - unfinished, pending.size(),
              o.seeds.empty() ? "" : fmt::format(" (seeds {})", fmt::join(o.seeds, ", ")), o.jobs,
@@ -364,7 +364,7 @@ std::size_t export_runs(const std::vector<Run>& runs, const fs::path& root, cons
 RunState run_state(const Run& run, const fs::path& sweep) {
   RunState s;
   std::int64_t step = -1;
-  rl::latest_checkpoint(run.dir / "checkpoints", step);
+  rl::CheckpointFolder(run.dir / "checkpoints").newest(step);
   const std::string at = step >= 0 ? fmt::format("checkpoint at step {}", step) : "no checkpoint yet";
   s.steps_done = std::max<std::int64_t>(step, 0);
   if (fs::exists(run.dir / "summary.json")) {

@@ -3,7 +3,10 @@
 #include "io/checkpoint_folder.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -20,7 +23,25 @@ namespace {
 
 constexpr const char* kManifest = "MANIFEST";
 
-std::string hash_hex(const std::string& bytes) { return fmt::format("{:016x}", fnv1a64(bytes.data(), bytes.size())); }
+// A file's size and FNV-1a 64 (hex), read in blocks: a replay buffer of a long run is a gigabyte,
+// which need not sit in memory a second time to be checksummed.
+struct Digest {
+  std::uint64_t size = 0;
+  std::string hash;
+};
+Digest digest(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw UsageError("cannot read " + file.string() + ": " + std::strerror(errno));  // as read_file
+  std::vector<char> block(1 << 20);
+  std::uint64_t h = 0xcbf29ce484222325ULL, size = 0;
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    h = fnv1a64(block.data(), n, h);
+    size += n;
+  }
+  return {size, fmt::format("{:016x}", h)};
+}
 
 // The step_<N> folders of `dir`, newest first.
 std::vector<std::pair<std::int64_t, fs::path>> checkpoints_in(const fs::path& dir) {
@@ -51,8 +72,8 @@ void CheckpointFolder::write(std::int64_t step, const std::function<void(const f
   std::sort(files.begin(), files.end());
   std::string manifest = fmt::format("rl-checkpoint {}\n", kFormat);
   for (const auto& f : files) {
-    const std::string bytes = read_file(f);
-    manifest.append(fmt::format("{} {} {}\n", bytes.size(), hash_hex(bytes), f.filename().string()));
+    const Digest d = digest(f);
+    manifest.append(fmt::format("{} {} {}\n", d.size, d.hash, f.filename().string()));
   }
   write_file_atomic(tmp / kManifest, manifest);
   const fs::path final_dir = dir_ / fmt::format("step_{}", step);
@@ -83,9 +104,9 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
     listed[name] = true;
     const fs::path f = checkpoint / name;
     if (!fs::exists(f)) return fmt::format("{}: missing", name);
-    const std::string bytes = read_file(f);
-    if (bytes.size() != size) return fmt::format("{}: {} bytes, the manifest says {} (a cut file)", name, bytes.size(), size);
-    if (hash_hex(bytes) != hash) return fmt::format("{}: checksum mismatch (the file was changed or damaged)", name);
+    const Digest d = digest(f);
+    if (d.size != size) return fmt::format("{}: {} bytes, the manifest says {} (a cut file)", name, d.size, size);
+    if (d.hash != hash) return fmt::format("{}: checksum mismatch (the file was changed or damaged)", name);
   }
   if (!in.eof()) return "MANIFEST: a malformed line";
   if (!listed.count("state.bin")) return "MANIFEST: lists no state.bin";
@@ -114,6 +135,16 @@ fs::path CheckpointFolder::latest_intact(std::int64_t& step, const std::function
   if (!all.empty())
     throw UsageError(fmt::format("no intact checkpoint to resume from: {} (delete the run folder to start again)",
                                  newest_problem));
+  return {};
+}
+
+fs::path CheckpointFolder::newest(std::int64_t& step) const {
+  for (const auto& [n, path] : checkpoints_in(dir_))
+    if (fs::exists(path / "state.bin")) {
+      step = n;
+      return path;
+    }
+  step = -1;
   return {};
 }
 

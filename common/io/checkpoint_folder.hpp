@@ -36,6 +36,10 @@ class CheckpointFolder {
   // the folder, the file and why) and skipped. All fail: rl::UsageError naming the newest's problem.
   std::filesystem::path latest_intact(std::int64_t& step, const std::function<void(const std::string&)>& warn) const;
 
+  // The newest checkpoint that holds a state.bin, unverified (cheap: for a status line), with its
+  // step in `step`; an empty path and -1 when there is none.
+  std::filesystem::path newest(std::int64_t& step) const;
+
   // Removes the temporary folders a killed write left behind.
   void remove_temporaries() const;
 

@@ -2,7 +2,6 @@
 #include "io/run_folder.hpp"
 
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <system_error>
 
@@ -15,23 +14,6 @@ namespace rl {
 std::filesystem::path default_run_path(std::string_view algo, std::string_view task,
                                        std::string_view preset, std::uint64_t seed) {
   return std::filesystem::path("runs") / algo / task / preset / ("seed" + std::to_string(seed));
-}
-
-std::filesystem::path latest_checkpoint(const std::filesystem::path& checkpoints, std::int64_t& step) {
-  namespace fs = std::filesystem;
-  fs::path best;
-  step = -1;
-  if (!fs::is_directory(checkpoints)) return best;
-  for (const auto& entry : fs::directory_iterator(checkpoints)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("step_", 0) != 0 || !fs::exists(entry.path() / "state.bin")) continue;
-    const std::int64_t n = std::strtoll(name.c_str() + 5, nullptr, 10);
-    if (n > step) {
-      step = n;
-      best = entry.path();
-    }
-  }
-  return best;
 }
 
 bool RunFolder::preflight(const RunOptions& run, const std::filesystem::path& default_path) {

@@ -19,10 +19,6 @@ namespace rl {
 std::filesystem::path default_run_path(std::string_view algo, std::string_view task,
                                        std::string_view preset, std::uint64_t seed);
 
-// The latest complete checkpoint in `checkpoints` (a run folder's checkpoints/): the folder
-// step_<N> with the largest N that holds a state.bin, with N in `step`; empty and -1 if none.
-std::filesystem::path latest_checkpoint(const std::filesystem::path& checkpoints, std::int64_t& step);
-
 class RunFolder {
  public:
   // Opens the folder of --out (or `default_path` when --out is empty). Without --resume, a folder

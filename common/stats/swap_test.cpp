@@ -12,7 +12,6 @@
 
 namespace rl::stats {
 
-
 double bernstein_width(int n, double variance, double span, double delta) {
   const double l = std::log(2.0 / delta);
   return std::sqrt(2.0 * variance * l / n) + 7.0 * span * l / (3.0 * (n - 1));
