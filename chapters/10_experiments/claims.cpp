@@ -33,7 +33,6 @@ std::string interval_text(const Interval& i, int digits = 2) {
   return fmt::format("{:.{}f} [{:.{}f}, {:.{}f}]", i.estimate, digits, i.low, digits, i.high, digits);
 }
 
-nlohmann::json interval_json(const Interval& i) { return {{"estimate", i.estimate}, {"low", i.low}, {"high", i.high}}; }
 
 std::vector<SeedFacts> without_failed(const std::vector<SeedFacts>& seeds) {
   std::vector<SeedFacts> kept;
@@ -75,18 +74,17 @@ struct TaskRow {
   std::string cells;  // the markdown cells after the task
 };
 
-std::size_t g_planned = 0;  // the seeds a verdict needs on each side (judge_claims sets it)
-
-std::string incomplete(std::size_t nx, std::size_t ny) {
-  return fmt::format("incomplete ({} and {} of {} seeds)", nx, ny, g_planned);
+// `planned`: the seeds a verdict needs on each side (the scale's seeds).
+std::string incomplete(std::size_t nx, std::size_t ny, std::size_t planned) {
+  return fmt::format("incomplete ({} and {} of {} seeds)", nx, ny, planned);
 }
 
 TaskRow compare_on_task(const Comparison& c, const std::string& task, const std::vector<SeedFacts>& x,
-                        const std::vector<SeedFacts>& y) {
+                        const std::vector<SeedFacts>& y, std::size_t planned) {
   TaskRow row;
   row.task = task;
   Verdict all = judge(c.values(x, task), c.values(y, task), c.higher);
-  if (x.size() < g_planned || y.size() < g_planned) all.word = incomplete(x.size(), y.size());
+  if (x.size() < planned || y.size() < planned) all.word = incomplete(x.size(), y.size(), planned);
   row.word = all.word;
   const auto x_ok = without_failed(x), y_ok = without_failed(y);
   row.word_without_failed = "(no failed seed)";
@@ -127,7 +125,7 @@ struct ClaimTable {
 };
 
 ClaimTable claim_table(const Comparison& c, const std::vector<std::string>& tasks, const Facts& f, const std::string& x,
-                       const std::string& y, const std::function<std::string(const std::string&, const std::vector<SeedFacts>&,
+                       const std::string& y, std::size_t planned, const std::function<std::string(const std::string&, const std::vector<SeedFacts>&,
                                                                                const std::vector<SeedFacts>&)>& summary) {
   ClaimTable t;
   t.markdown = fmt::format("| task | seeds C-TD3 / TD3 | what the seeds show | {} [95% CI] | verdict | without failed seeds |\n"
@@ -136,7 +134,7 @@ ClaimTable claim_table(const Comparison& c, const std::vector<std::string>& task
     const auto* xs = find(f, x, task);
     const auto* ys = find(f, y, task);
     if (!xs || !ys) continue;
-    TaskRow row = compare_on_task(c, task, *xs, *ys);
+    TaskRow row = compare_on_task(c, task, *xs, *ys, planned);
     const std::string shows = summary(task, *xs, *ys);
     row.json["shows"] = shows;
     ++t.judged;
@@ -157,9 +155,12 @@ std::string mean_text(const std::vector<double>& v, int digits = 1) {
 
 }  // namespace
 
+nlohmann::json interval_json(const rl::stats::Interval& i) {
+  return {{"estimate", i.estimate}, {"low", i.low}, {"high", i.high}};
+}
+
 ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t planned_seeds) {
   ClaimsReport r;
-  g_planned = planned_seeds;
   auto threshold = [&](const std::string& task) { return e.thresholds.count(task) ? e.thresholds.at(task) : std::nan(""); };
   auto drops = [&](const std::vector<SeedFacts>& seeds, const std::string& task) {
     return each(seeds, [&](const SeedFacts& s) {
@@ -189,7 +190,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
       const std::int64_t steps = ys->front().total_timesteps;
       std::string word = steps != pub.steps ? fmt::format("needs {} steps", pub.steps)
                          : ci.estimate >= 0.5 * pub.mean ? "sound" : "below half: a bug to find";
-      if (ys->size() < g_planned) word += fmt::format(" (so far: {} of {} seeds)", ys->size(), g_planned);
+      if (ys->size() < planned_seeds) word += fmt::format(" (so far: {} of {} seeds)", ys->size(), planned_seeds);
       baseline.push_back({{"task", task}, {"steps", steps}, {"final", interval_json(ci)}, {"published_steps", pub.steps},
                           {"published_mean", pub.mean}, {"verdict", word}});
       md.append(fmt::format("| {} | {} | {} | {:.0f} ({}) | {} | {} |\n", task, steps, interval_text(ci, 1), pub.mean, pub.steps,
@@ -199,7 +200,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
 
     auto section = [&](const std::string& key, const std::string& title, const Comparison& c,
                        const std::vector<std::string>& tasks, int needed, const auto& summary) {
-      ClaimTable t = claim_table(c, tasks, f, x, y, summary);
+      ClaimTable t = claim_table(c, tasks, f, x, y, planned_seeds, summary);
       const bool yes = t.judged == static_cast<int>(tasks.size()) && t.reproduced >= needed;
       std::string word = yes ? "reproduced" : "not reproduced";
       if (!yes && (t.incomplete > 0 || t.judged < static_cast<int>(tasks.size()))) word = "incomplete";
@@ -275,7 +276,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
           p_text = interval_text(v.p);
           p = interval_json(v.p);
         }
-        if (xs->size() < g_planned || ys->size() < g_planned) word = incomplete(xs->size(), ys->size());
+        if (xs->size() < planned_seeds || ys->size() < planned_seeds) word = incomplete(xs->size(), ys->size(), planned_seeds);
         if (word == "reproduced") ++reproduced;
         per_task.push_back({{"task", task}, {"seeds_reached_x", rx.size()}, {"seeds_reached_y", ry.size()},
                             {"drops_x", dx}, {"later_evaluations_x", lx}, {"drops_y", dy}, {"later_evaluations_y", ly},
@@ -307,7 +308,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
         md.append(fmt::format("| {} | {} | {:.1f} | {} | {} |\n", s.seed, s.failed ? "yes" : "no", final_of(s),
                               s.last_swap < 0 ? "none" : std::to_string(s.last_swap), is_stuck ? "yes" : "no"));
       }
-      const std::string word = stuck > 0 ? "reproduced" : xs->size() < g_planned ? fmt::format("incomplete ({} of {} seeds)", xs->size(), g_planned) : "not shown";
+      const std::string word = stuck > 0 ? "reproduced" : xs->size() < planned_seeds ? fmt::format("incomplete ({} of {} seeds)", xs->size(), planned_seeds) : "not shown";
       md.append(fmt::format("\n**{}**: {} stuck seed(s); the best seed ends at {:.1f}, half of it is {:.1f}.\n", word, stuck, best,
                             0.5 * best));
       r.json["claim4"] = {{"seeds", seeds}, {"best_final", best}, {"stuck", stuck}, {"verdict", word}};
@@ -326,7 +327,7 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
     const auto* ys = find(f, y, "Ant");
     if (xs && ys) {
       const Comparison c{"P(final at 0.2 > final at 0.9)", finals, true};
-      const TaskRow row = compare_on_task(c, "Ant", *xs, *ys);
+      const TaskRow row = compare_on_task(c, "Ant", *xs, *ys, planned_seeds);
       const std::string shows = fmt::format("mean final target {} / {}", mean_text(each(*xs, final_of)), mean_text(each(*ys, final_of)));
       md.append(fmt::format("## Claim 5b: on Ant, a lower confidence helps C-TD3\n\n"
                             "| task | seeds {} / figure3's ctd3 | what the seeds show | {} [95% CI] | verdict | without failed seeds |\n"

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "10_experiments/experiment.hpp"
+#include "stats/robust.hpp"
 
 namespace ch10 {
 
@@ -45,6 +46,9 @@ struct ClaimsReport {
 // A verdict needs `planned_seeds` seeds on both sides (the scale's seeds): with fewer it is
 // "incomplete", since a bootstrap over one or two seeds is (nearly) a point.
 ClaimsReport judge_claims(const Experiment& e, const Facts& facts, std::size_t planned_seeds);
+
+// An interval as results.json writes it: {"estimate", "low", "high"}.
+nlohmann::json interval_json(const rl::stats::Interval& i);
 
 // For d = 0, 0.5, 1, 1.5, 2, 3, 4: `seeds` seeds per algorithm drawn from N(d, 1) and N(0, 1), the
 // probability of improvement's interval (10.3) computed as `collect` computes it, `trials` times; the

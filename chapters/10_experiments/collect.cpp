@@ -84,10 +84,6 @@ SeedResult read_run(const Run& run, double failure_level) {
 
 std::string fixed(double v, int digits = 1) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
 
-nlohmann::json interval_json(const rl::stats::Interval& i) {
-  return {{"estimate", i.estimate}, {"low", i.low}, {"high", i.high}};
-}
-
 // One (configuration, variant, task) of the experiment or of one it uses: its complete seeds.
 struct Group {
   std::string label;  // the variant, "figure3/ctd3" for a used experiment's

@@ -178,8 +178,7 @@ int main(int argc, char** argv) {
     for (const auto& r : runs) ch10::dry_run(r, own_folder());
     if (backend == "local" && slurm.dry_run) {
       for (const auto& r : runs)
-        if (!fs::exists(r.dir / "summary.json") &&
-            (local.seeds.empty() || std::find(local.seeds.begin(), local.seeds.end(), r.seed) != local.seeds.end()))
+        if (!fs::exists(r.dir / "summary.json") && local.selects(r.seed))
           fmt::print("{}\t{}\n", r.dir.string(), r.command());
       fmt::print("(dry run: the runs above would run; nothing was written)\n");
       return 0;

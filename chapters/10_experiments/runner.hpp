@@ -10,6 +10,7 @@
 //     <algorithm>/<task>/<variant>/seed<k>/   the run folders
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct LocalOptions {
   std::vector<std::uint64_t> seeds;      // only the runs of these seeds (empty: every seed)
   double hours = 0;                      // > 0: start a run only if, by its estimate, it ends within
   std::vector<double> estimate_seconds;  // this many hours of the pool's start (one estimate per run)
+  bool selects(std::uint64_t seed) const {
+    return seeds.empty() || std::find(seeds.begin(), seeds.end(), seed) != seeds.end();
+  }
 };
 
 // Runs the unfinished runs that `o` selects, `o.jobs` at a time, in plan order (with `o.hours`: the
