@@ -13,6 +13,7 @@ endif()
 
 option(RL_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(RL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RL_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; the fuzz preset) instead of the tests" OFF)
 option(RL_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 # Portable: the same bits on every x86-64 machine of one instruction-set level, whatever its model
 # and caches (README.md, "Same bits on another machine"). x86-64-v4 (AVX-512) or x86-64-v3 (AVX2
@@ -52,6 +53,8 @@ add_subdirectory(chapters)
 add_subdirectory(tools)
 
 include(CTest)
-if(BUILD_TESTING)
+if(RL_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

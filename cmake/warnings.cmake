@@ -23,3 +23,15 @@ if(RL_SANITIZE)
     -fno-sanitize-recover=all)
   target_link_options(rl_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+if(RL_FUZZ)
+  # The fuzz build (tests/fuzz): clang's libFuzzer, with AddressSanitizer and UndefinedBehaviorSanitizer
+  # in every library the harnesses link. FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION lets the tensor
+  # reader go on past a wrong checksum, so that mutations reach the parser behind it.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RL_FUZZ needs clang (libFuzzer); this build uses ${CMAKE_CXX_COMPILER_ID}: use the fuzz preset")
+  endif()
+  target_compile_options(rl_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -Wno-unknown-warning-option)
+  target_compile_definitions(rl_warnings INTERFACE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+  target_link_options(rl_warnings INTERFACE -fsanitize=address,undefined)
+endif()

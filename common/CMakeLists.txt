@@ -5,6 +5,7 @@ add_library(rl_common STATIC
   io/checkpoint_folder.cpp
   io/cli.cpp
   io/csv.cpp
+  io/number_rows.cpp
   io/process.cpp
   io/progress.cpp
   io/run_folder.cpp

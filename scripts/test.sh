@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The README's test command (and the only thing .ci/run runs): installs what is missing, builds
-# with warnings as errors, runs every test not labelled slow, then builds with AddressSanitizer and
-# UndefinedBehaviorSanitizer and runs the unit and exercise tests again under them. The first build
-# is the portable one for x86-64-v4 (AVX-512), which made the golden test's bytes; on a CPU without
-# AVX-512 it is built for x86-64-v3 instead, and the golden test says why it skips.
+# The README's test command (and the only thing .ci/run runs): installs what is missing, then
+#   1. builds everything with warnings as errors and runs every test not labelled slow;
+#   2. builds the unit and exercise tests with AddressSanitizer and UndefinedBehaviorSanitizer and
+#      runs them again under them;
+#   3. builds the libFuzzer harnesses with clang (tests/fuzz), replays their committed inputs and
+#      fuzzes each for a few seconds.
+# The first build is the portable one for x86-64-v4 (AVX-512), which made the golden test's bytes;
+# on a CPU without AVX-512 it is built for x86-64-v3 instead, and the golden test says why it skips.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup
@@ -13,4 +16,7 @@ ctest --preset ci
 cmake --preset ci-debug
 cmake --build --preset ci-debug
 ctest --preset ci-debug
+cmake --preset fuzz
+cmake --build --preset fuzz
+ctest --preset fuzz
 echo "scripts/test.sh: all tests passed"

@@ -92,5 +92,18 @@ add_test(NAME check_references_catches_problems COMMAND ${CMAKE_COMMAND} -DCHECK
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_references_fixture -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/check_references.cmake)
 set_tests_properties(repository_references_resolve check_references_catches_problems PROPERTIES LABELS "unit")
 
+# What the unit and exercise tests run, and nothing else: the sanitizer build of CI (the ci-debug
+# preset) builds only this target. A unit or exercise test whose program is missing here fails
+# there with "not found".
+add_custom_target(unit_and_exercise_tests)
+add_dependencies(unit_and_exercise_tests test_common test_stats_robust test_nn test_nn_backend test_tasks
+  test_actor_critic test_swap_criteria exgen check check_references check_listings)
+if(TARGET test_nn_alloc)
+  add_dependencies(unit_and_exercise_tests test_nn_alloc)
+endif()
+foreach(chapter ch01 ch02 ch03 ch04 ch05 ch06 ch07 ch08 ch09 ch10)
+  add_dependencies(unit_and_exercise_tests test_${chapter} test_${chapter}_mine)
+endforeach()
+
 add_subdirectory(smoke)
 add_subdirectory(golden)

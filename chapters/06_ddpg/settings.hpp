@@ -1,5 +1,5 @@
-// The command-line settings of the actor-critic chapters: DDPG's (shared by TD3), and DDPG's
-// presets (docs/interfaces.md, "Presets").
+// DDPG's command-line settings (TD3 registers them too) and DDPG's presets (docs/interfaces.md,
+// "Presets"). The loop's settings are registered beside LoopConfig, by add_loop_settings.
 #pragma once
 
 #include <string>

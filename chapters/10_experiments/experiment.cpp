@@ -88,7 +88,7 @@ class Reader {
 // a < b's values: later sources replace a key in place, new keys are appended.
 void merge(Settings& into, const Settings& from) {
   for (const auto& [key, value] : from) {
-    auto it = std::find_if(into.begin(), into.end(), [&](const auto& kv) { return kv.first == key; });
+    auto it = std::find_if(into.begin(), into.end(), [&k = key](const auto& kv) { return kv.first == k; });
     if (it == into.end()) into.emplace_back(key, value);
     else it->second = value;
   }
@@ -290,7 +290,7 @@ Experiment load_experiment_file(const fs::path& file) {
       for (const auto& [cname, cnode] : r.table(per, where + ".configuration")) {
         const std::string w = where + ".configuration." + std::string(cname.str());
         if (std::none_of(e.configurations.begin(), e.configurations.end(),
-                         [&](const Configuration& c) { return c.name == cname.str(); }))
+                         [&n = cname](const Configuration& c) { return c.name == n.str(); }))
           r.fail(w, "no configuration of that name");
         r.only(r.table(&cnode, w), w, {"settings"});
         s.configuration_settings[std::string(cname.str())] = r.settings(cnode.as_table()->get("settings"), w + ".settings");
@@ -298,7 +298,7 @@ Experiment load_experiment_file(const fs::path& file) {
     if (const toml::node* grid = t.get("grid"))
       for (const auto& [setting, values] : r.table(grid, where + ".grid")) {
         const std::string w = where + ".grid." + std::string(setting.str());
-        auto axis = std::find_if(e.grid.begin(), e.grid.end(), [&](const GridAxis& a) { return a.setting == setting.str(); });
+        auto axis = std::find_if(e.grid.begin(), e.grid.end(), [&s = setting](const GridAxis& a) { return a.setting == s.str(); });
         if (axis == e.grid.end()) r.fail(w, "not a setting of the [[grid]]");
         if (!values.is_array() || values.as_array()->size() != axis->values.size())
           r.fail(w, fmt::format("needs a list of {} values, one for each of the grid's", axis->values.size()));
@@ -318,6 +318,16 @@ std::vector<Run> plan(const Experiment& e, const std::string& scale, const fs::p
   if (found == e.scales.end())
     throw rl::UsageError(fmt::format("experiment {} has no scale {} (its file has no [scales.{}])", e.name, scale, scale));
   const Scale& s = found->second;
+  // A grid of many axes multiplies fast: refuse a sweep no machine would run before building it.
+  constexpr std::size_t kMaxRuns = 100000;
+  std::size_t count = s.seeds.size() * e.configurations.size() * e.tasks.size();
+  for (const auto& axis : e.grid) {
+    const std::size_t n = s.grid.count(axis.setting) ? s.grid.at(axis.setting).size() : axis.values.size();
+    count = n == 0 || count <= kMaxRuns / n ? count * n : kMaxRuns + 1;
+  }
+  if (count > kMaxRuns)
+    throw rl::UsageError(fmt::format("experiment {} at scale {}: more than {} runs; allowed: at most {} (fewer seeds, "
+                                     "tasks or grid values)", e.name, scale, kMaxRuns, kMaxRuns));
 
   // The grid's points: every combination, the last axis varying fastest.
   std::vector<Settings> points(1);

@@ -101,9 +101,17 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
   std::uint64_t size = 0;
   std::string hash, name;
   while (in >> size >> hash >> name) {
+    // A plain file name of this folder: a manifest edited by hand must not make --resume read
+    // (or trust) a file elsewhere.
+    if (name == kManifest || name == "." || name == ".." ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
+      return fmt::format("MANIFEST: '{}' is not the name of a file in the checkpoint; allowed: letters, digits, '.', '_', '-'",
+                         name);
+    if (listed.count(name)) return fmt::format("MANIFEST: '{}' is listed twice", name);
     listed[name] = true;
     const fs::path f = checkpoint / name;
     if (!fs::exists(f)) return fmt::format("{}: missing", name);
+    if (!fs::is_regular_file(f)) return fmt::format("{}: not a regular file", name);
     const Digest d = digest(f);
     if (d.size != size) return fmt::format("{}: {} bytes, the manifest says {} (a cut file)", name, d.size, size);
     if (d.hash != hash) return fmt::format("{}: checksum mismatch (the file was changed or damaged)", name);

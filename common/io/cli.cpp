@@ -148,7 +148,7 @@ void Cli::apply_preset(const std::string& name) {
   for (auto& r : records_)
     if (r.key != "preset") r.assign(base_defaults_.at(r.key));
   for (const auto& [key, value] : p->settings.items()) {
-    const auto r = std::find_if(records_.begin(), records_.end(), [&](const Record& x) { return x.key == key; });
+    const auto r = std::find_if(records_.begin(), records_.end(), [&k = key](const Record& x) { return x.key == k; });
     if (r == records_.end()) throw std::logic_error("preset " + name + ": '" + key + "' is not a setting of " + program_);
     r->assign(value);
   }
@@ -239,11 +239,11 @@ void Cli::check_resume(const std::filesystem::path& saved_path) const {
   if (merged == saved) return;
   const auto given = setting_lines(merged), was = setting_lines(saved);
   for (const auto& [key, line] : given) {
-    const auto w = std::find_if(was.begin(), was.end(), [&](const auto& x) { return x.first == key; });
+    const auto w = std::find_if(was.begin(), was.end(), [&k = key](const auto& x) { return x.first == k; });
     if (w == was.end()) {
       // A setting added by a later build: its default reproduces the old behaviour, so the run
       // continues; given explicitly, it would change the run.
-      const auto r = std::find_if(records_.begin(), records_.end(), [&](const Record& x) { return x.key == key; });
+      const auto r = std::find_if(records_.begin(), records_.end(), [&k = key](const Record& x) { return x.key == k; });
       if (r != records_.end() && r->option->count() > 0)
         throw UsageError("--resume: " + saved_path.string() + " was written by a build without the setting " + key +
                          "; omit it to continue the run with its default, or start a new run");

@@ -69,7 +69,11 @@ void load_tensors(const std::filesystem::path& path, const std::vector<NamedTens
   if (bytes[7] != kMagic[7]) r.fail(fmt::format("unsupported format version '{}' (this build reads '1')", bytes[7]));
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  // The fuzz build (tests/fuzz) reads on past a wrong checksum, so that its mutations reach the parser
+  // behind it; every other build refuses the file here.
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
   if (stored != fnv1a64(bytes.data(), bytes.size() - 8)) r.fail("checksum mismatch: the file is corrupted or truncated");
+#endif
 
   // First pass: verify every name and shape, and remember where each tensor's data starts.
   r.take(sizeof kMagic, "the magic");

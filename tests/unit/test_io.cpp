@@ -1,4 +1,4 @@
-// Atomic files, CSV tables, run folders.
+// Atomic files, CSV tables, files of numbers, checkpoint manifests, run folders.
 #include <doctest/doctest.h>
 
 #include <unistd.h>
@@ -7,7 +7,9 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint_folder.hpp"
 #include "io/csv.hpp"
+#include "io/number_rows.hpp"
 #include "io/run_folder.hpp"
 
 namespace fs = std::filesystem;
@@ -71,6 +73,55 @@ TEST_SUITE("common") {
     CHECK(message.find("already holds a run") != std::string::npos);
     run.resume = true;
     CHECK(rl::RunFolder::open(cli, run, "unused").resumed());
+    fs::remove_all(dir);
+  }
+  TEST_CASE("number rows: commas, spaces and CR allowed, blank lines skipped, one line per problem") {
+    const auto rows = rl::parse_number_rows("1, 2.5\r\n\n  \t\n-3e2,\t4 \n", "a.csv", 2, "actions", "two");
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[1] == std::vector<double>{-300.0, 4.0});
+    auto message = [](const std::string& text, std::size_t per_row) {
+      try {
+        rl::parse_number_rows(text, "a.csv", per_row, "returns", "one return per line");
+      } catch (const rl::UsageError& e) {
+        return std::string(e.what());
+      }
+      return std::string("accepted");
+    };
+    CHECK(message("1\n2,3\n", 1) == "a.csv:2: 2 values, expected 1 (one return per line)");
+    CHECK(message("1\nabc\n", 1) == "a.csv:2: 'abc' is not a finite number");
+    CHECK(message("1,\n", 2) == "a.csv:1: '' is not a finite number");
+    CHECK(message("nan\n", 1) == "a.csv:1: 'nan' is not a finite number");
+    CHECK(message("1e999\n", 1) == "a.csv:1: '1e999' is not a finite number");
+    CHECK(message("1 2\n", 1) == "a.csv:1: '1 2' is not a finite number");
+    CHECK(message(" \n\r\n", 1) == "a.csv: no returns in the file");
+    CHECK_THROWS_WITH_AS(rl::read_number_rows("/nonexistent.txt", 1, "returns", "one"), "cannot open '/nonexistent.txt'",
+                         rl::UsageError);
+  }
+
+  TEST_CASE("checkpoint manifest: only the files of its own folder, each once") {
+    const auto dir = fresh_dir("manifest");
+    const rl::CheckpointFolder folder(dir / "checkpoints");
+    folder.write(10, [](const fs::path& d) { rl::write_file_atomic(d / "state.bin", "state"); });
+    std::int64_t step = 0;
+    const fs::path cp = folder.newest(step);
+    REQUIRE(step == 10);
+    CHECK(rl::CheckpointFolder::verify(cp) == "");
+    const std::string good = rl::read_file(cp / "MANIFEST");
+    const std::string state_line = good.substr(good.find('\n') + 1);  // "5 <hash> state.bin\n"
+    const std::string hash = state_line.substr(2, 16);
+    // A file beside the checkpoint with the same bytes: the manifest must not reach it.
+    rl::write_file_atomic(dir / "checkpoints" / "outside", "state");
+    auto verify_with = [&](const std::string& manifest) {
+      rl::write_file_atomic(cp / "MANIFEST", manifest);
+      return rl::CheckpointFolder::verify(cp);
+    };
+    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " ../outside\n") ==
+          "MANIFEST: '../outside' is not the name of a file in the checkpoint; allowed: letters, digits, '.', '_', '-'");
+    CHECK(verify_with("rl-checkpoint 2\n" + state_line + state_line) == "MANIFEST: 'state.bin' is listed twice");
+    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " MANIFEST\n").find("'MANIFEST' is not the name") !=
+          std::string::npos);
+    fs::create_directories(cp / "sub");
+    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " sub\n") == "sub: not a regular file");
     fs::remove_all(dir);
   }
 

@@ -3,7 +3,6 @@
 //   swaptest --criterion welch [--confidence 0.9] [--margin E] [--relative-margin] [--range LO HI]
 //            [--bootstrap-resamples N] [--seed S] ONLINE TARGET
 #include <cmath>
-#include <fstream>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -12,27 +11,14 @@
 
 #include "core/error.hpp"
 #include "io/cli.hpp"
+#include "io/number_rows.hpp"
 #include "stats/swap_test.hpp"
 
 namespace {
 
 std::vector<double> read_returns(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw rl::UsageError(fmt::format("cannot open '{}'", path));
   std::vector<double> v;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos) continue;
-    const auto last = line.find_last_not_of(" \t\r");
-    const std::string cell = line.substr(first, last - first + 1);
-    char* end = nullptr;
-    const double x = std::strtod(cell.c_str(), &end);
-    if (end == cell.c_str() || *end != '\0' || !std::isfinite(x))
-      throw rl::UsageError(fmt::format("{}:{}: '{}' is not a finite number", path, number, cell));
-    v.push_back(x);
-  }
-  if (v.empty()) throw rl::UsageError(fmt::format("{}: no returns in the file", path));
+  for (const auto& row : rl::read_number_rows(path, 1, "returns", "one return per line")) v.push_back(row[0]);
   return v;
 }
 

@@ -8,9 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -19,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "io/cli.hpp"
+#include "io/number_rows.hpp"
 #include "stats/summary.hpp"
 #include "tasks/mujoco_task.hpp"
 
@@ -52,31 +51,7 @@ nlohmann::ordered_json info_json(const rl::MujocoTask& task) {
 
 // One row per step, one comma-separated number per action dimension, no header.
 std::vector<std::vector<double>> read_actions(const std::string& path, int act_dim) {
-  std::ifstream in(path);
-  if (!in) throw UsageError(fmt::format("--actions: cannot open '{}'", path));
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    std::vector<double> row;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) {
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      while (end && (*end == ' ' || *end == '\t')) ++end;
-      if (end == cell.c_str() || (end && *end) || !std::isfinite(v))
-        throw UsageError(fmt::format("{}:{}: '{}' is not a finite number", path, number, cell));
-      row.push_back(v);
-    }
-    if (static_cast<int>(row.size()) != act_dim)
-      throw UsageError(fmt::format("{}:{}: {} values, expected {} (one per action dimension)", path, number,
-                                   row.size(), act_dim));
-    rows.push_back(std::move(row));
-  }
-  if (rows.empty()) throw UsageError(fmt::format("{}: no actions in the file", path));
-  return rows;
+  return rl::read_number_rows(path, static_cast<std::size_t>(act_dim), "actions", "one per action dimension");
 }
 
 void rollout(rl::MujocoTask& task, const std::vector<std::vector<double>>& actions, std::uint64_t seed) {
