@@ -8,7 +8,6 @@
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
@@ -90,17 +89,37 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
       if (!fs::exists(checkpoint / name)) return fmt::format("{}: missing", name);
     return "";
   }
-  std::istringstream in(read_file(manifest_file));
-  std::string magic;
-  int format = 0;
-  if (!(in >> magic >> format) || magic != "rl-checkpoint") return "MANIFEST: not a checkpoint manifest";
+  // The manifest is read as write() makes it, line by line, and nothing else is accepted: a line
+  // cut short or edited by hand names its number.
+  const std::string text = read_file(manifest_file);
+  std::vector<std::string> lines;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) return "MANIFEST: the last line has no newline (a cut file)";
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  auto digits = [](const std::string& t, std::size_t most) {
+    return !t.empty() && t.size() <= most && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  const std::string magic = "rl-checkpoint ";
+  if (lines.empty() || lines[0].rfind(magic, 0) != 0 || !digits(lines[0].substr(magic.size()), 9))
+    return "MANIFEST: not a checkpoint manifest (its first line is not 'rl-checkpoint N')";
+  const int format = std::stoi(lines[0].substr(magic.size()));
   if (format > kFormat)
     return fmt::format("MANIFEST: format {} is newer than this build reads (1 to {}); resume it with a newer build", format,
                        kFormat);
+  if (format < 2) return fmt::format("MANIFEST: format {} has no manifest; this build reads 1 (none) to {}", format, kFormat);
   std::map<std::string, bool> listed;
-  std::uint64_t size = 0;
-  std::string hash, name;
-  while (in >> size >> hash >> name) {
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const std::string& line = lines[k];
+    const std::size_t a = line.find(' '), b = a == std::string::npos ? a : line.find(' ', a + 1);
+    const std::string size = line.substr(0, a);
+    const std::string hash = a == std::string::npos ? "" : line.substr(a + 1, b == std::string::npos ? b : b - a - 1);
+    const std::string name = b == std::string::npos ? "" : line.substr(b + 1);
+    if (!digits(size, 19) || hash.size() != 16 || hash.find_first_not_of("0123456789abcdef") != std::string::npos ||
+        name.empty())
+      return fmt::format("MANIFEST: line {} is malformed; allowed: SIZE FNV1A64-HEX NAME", k + 1);
     // A plain file name of this folder: a manifest edited by hand must not make --resume read
     // (or trust) a file elsewhere.
     if (name == kManifest || name == "." || name == ".." ||
@@ -113,10 +132,10 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
     if (!fs::exists(f)) return fmt::format("{}: missing", name);
     if (!fs::is_regular_file(f)) return fmt::format("{}: not a regular file", name);
     const Digest d = digest(f);
-    if (d.size != size) return fmt::format("{}: {} bytes, the manifest says {} (a cut file)", name, d.size, size);
+    if (std::to_string(d.size) != size)
+      return fmt::format("{}: {} bytes, the manifest says {} (a cut file)", name, d.size, size);
     if (d.hash != hash) return fmt::format("{}: checksum mismatch (the file was changed or damaged)", name);
   }
-  if (!in.eof()) return "MANIFEST: a malformed line";
   if (!listed.count("state.bin")) return "MANIFEST: lists no state.bin";
   for (const auto& entry : fs::directory_iterator(checkpoint)) {
     const std::string n = entry.path().filename().string();

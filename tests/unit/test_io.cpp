@@ -120,6 +120,18 @@ TEST_SUITE("common") {
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + state_line) == "MANIFEST: 'state.bin' is listed twice");
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " MANIFEST\n").find("'MANIFEST' is not the name") !=
           std::string::npos);
+    // A line cut short, a size or checksum that is not one, a cut last line: refused by line number.
+    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "32 " + hash + "\n") ==
+          "MANIFEST: line 3 is malformed; allowed: SIZE FNV1A64-HEX NAME");
+    CHECK(verify_with("rl-checkpoint 2\n-5 " + hash + " state.bin\n") ==
+          "MANIFEST: line 2 is malformed; allowed: SIZE FNV1A64-HEX NAME");
+    CHECK(verify_with("rl-checkpoint 2\n5 " + hash.substr(1) + "x state.bin\n") ==
+          "MANIFEST: line 2 is malformed; allowed: SIZE FNV1A64-HEX NAME");
+    CHECK(verify_with(good.substr(0, good.size() - 1)) == "MANIFEST: the last line has no newline (a cut file)");
+    CHECK(verify_with("rl-checkpoint 0\n" + state_line) == "MANIFEST: format 0 has no manifest; this build reads 1 (none) to 2");
+    CHECK(verify_with("rl-checkpoint 3\n" + state_line) ==
+          "MANIFEST: format 3 is newer than this build reads (1 to 2); resume it with a newer build");
+    CHECK(verify_with(good) == "");
     fs::create_directories(cp / "sub");
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " sub\n") == "sub: not a regular file");
     fs::remove_all(dir);
