@@ -29,8 +29,8 @@ rl_exercise_library(06_ddpg SOURCES ddpg.cpp
   COMMON chapters/06_ddpg/critic.cpp chapters/06_ddpg/ddpg_agent.cpp chapters/06_ddpg/train_loop.cpp
   LINK solutions_03_neural_networks solutions_05_mujoco_tasks)
 rl_exercise_library(07_td3 SOURCES td3.cpp COMMON chapters/07_td3/td3_agent.cpp LINK solutions_06_ddpg)
-# The random walk of Proposition 1: the closed form is the exercise.
-rl_exercise_library(08_random_walk SOURCES closed_form.cpp COMMON chapters/08_random_walk/random_walk.cpp)
+# The random walk of Proposition 1: the closed form, the transition matrix and power iteration are the exercises.
+rl_exercise_library(08_random_walk SOURCES closed_form.cpp chain.cpp COMMON chapters/08_random_walk/random_walk.cpp)
 # Conservative TD3: Welch's test (9.1) and the conservative update (9.2) are exercises; the other
 # swap criteria (common/stats) and the rule's hooks (chapters/09_conservative_td3) are not.
 rl_exercise_library(09_conservative_td3 SOURCES welch.cpp conservative_step.cpp

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "10_experiments/experiment.hpp"
 #include "core/error.hpp"
 #include "io/process.hpp"
 
@@ -64,7 +65,7 @@ std::vector<Estimate> estimate(const std::vector<Run>& runs, const fs::path& bin
   const fs::path file = table_file();
   toml::table table;
   try {
-    table = toml::parse_file(file.string());
+    table = toml::parse(read_ascii_toml(file), file.string());
   } catch (const toml::parse_error& e) {
     throw rl::UsageError(fmt::format("{}: {} (run bash scripts/throughput.sh to measure it)", file.string(), e.description()));
   }

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 #include "io/process.hpp"
 #include "tasks/task_list.hpp"
 
@@ -143,11 +144,26 @@ double Experiment::failure_level(const std::string& task) const {
   return failure_random_mean.at(task) + failure_sigmas * failure_random_std.at(task);
 }
 
+std::string read_ascii_toml(const fs::path& file) {
+  if (!fs::is_regular_file(file)) throw rl::UsageError(fmt::format("{}: not a file", file.string()));
+  const std::string text = rl::read_file(file);
+  // toml++ 3.3 (Debian 12) reaches __builtin_unreachable on some non-ASCII characters outside
+  // strings (found by tests/fuzz/fuzz_experiment): such a byte never reaches it.
+  int line = 1, column = 1;
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) >= 0x80)
+      throw rl::UsageError(fmt::format("{}:{}:{}: a non-ASCII character; allowed: ASCII only", file.string(), line, column));
+    if (c == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return text;
+}
+
 Experiment load_experiment_file(const fs::path& file) {
   const Reader r(file);
   toml::table doc;
   try {
-    doc = toml::parse_file(file.string());
+    doc = toml::parse(read_ascii_toml(file), file.string());
   } catch (const toml::parse_error& e) {
     throw rl::UsageError(fmt::format("{}:{}: not valid TOML: {}", file.string(), e.source().begin.line, e.description()));
   }

@@ -95,6 +95,9 @@ std::vector<std::string> experiment_names();  // the stems of experiments_dir()/
 // wrong type is an rl::UsageError naming the file, the key and what is allowed.
 Experiment load_experiment(const std::string& name);
 Experiment load_experiment_file(const std::filesystem::path& file);
+// The text of a TOML file of this chapter (an experiment, throughput.toml), refused with its line
+// and column if it holds a byte that is not ASCII.
+std::string read_ascii_toml(const std::filesystem::path& file);
 
 // The runs of `scale` in seed-major order. `scale` must be one of scale_names() and present in
 // the file (rl::UsageError otherwise).

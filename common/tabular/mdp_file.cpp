@@ -96,6 +96,8 @@ Mdp load_json(const std::filesystem::path& path) {
     j = nlohmann::json::parse(read_file(path));
   } catch (const nlohmann::json::parse_error& e) {
     throw UsageError(fmt::format("{}: not valid JSON (byte {})", file, e.byte));
+  } catch (const nlohmann::json::out_of_range&) {  // a number too large for a double, such as 1e999
+    throw UsageError(fmt::format("{}: not valid JSON (a number out of range)", file));
   }
   if (!j.is_object()) throw UsageError(file + ": the top level must be an object");
   auto integer = [&](const nlohmann::json& obj, const char* key, const std::string& field) {

@@ -167,14 +167,16 @@ int main(int argc, char** argv) {
       const std::string& errors = compile_errors[e.chapter_dir];
       if (!errors.empty()) {
         ++bad;
-        fmt::print("{:<5} {:<28} {}\n", e.id, "does not compile", e.title);
+        fmt::print("{:<5} {:<28} {:>3} {:<5}  {}\n", e.id, "does not compile", e.solution_lines,
+                   e.solution_lines == 1 ? "line" : "lines", e.title);
         if (verbose && shown_errors.insert(e.chapter_dir).second)
           fmt::print("{}\ncheck: chapter {} does not compile yet; the compiler's messages are above.\n", errors,
                      e.chapter_dir);
         continue;
       }
       const auto result = checker.run(e);
-      fmt::print("{:<5} {:<28} {}\n", e.id, result.state, e.title);
+      fmt::print("{:<5} {:<28} {:>3} {:<5}  {}\n", e.id, result.state, e.solution_lines,
+                 e.solution_lines == 1 ? "line" : "lines", e.title);
       if (shipped) {
         // As shipped, every exercise has tests and at least one fails; against solutions/, all pass.
         const bool ok = checker.solutions ? result.state == "passing"
@@ -194,7 +196,12 @@ int main(int argc, char** argv) {
       }
     }
     if (shipped) return bad == 0 ? 0 : 1;
-    if (!verbose) fmt::print("\n{} of {} exercises pass. Run check <id> for details.\n", chosen.size() - static_cast<std::size_t>(bad), chosen.size());
+    if (!verbose) {
+      int lines = 0;
+      for (const auto& e : chosen) lines += e.solution_lines;
+      fmt::print("\n{} of {} exercises pass ({} lines of code in the solutions). Run check <id> for details.\n",
+                 chosen.size() - static_cast<std::size_t>(bad), chosen.size(), lines);
+    }
     return bad == 0 ? 0 : 1;
   });
 }

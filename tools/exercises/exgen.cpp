@@ -4,14 +4,42 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "exercises/markers.hpp"
 #include "io/atomic_file.hpp"
 #include "io/cli.hpp"
+
+namespace {
+
+// README.md's chapter table: the last cell of each chapter's row is its exercises and their size,
+// "3 (8.1-8.3), 31 lines", as the solutions have them. Returns the text with those cells rewritten.
+std::string with_exercise_counts(const std::string& readme, const rl::exercises::Generated& generated) {
+  std::map<std::string, std::vector<const rl::exercises::Exercise*>> by_chapter;  // "08" -> its exercises
+  for (const auto& e : generated.exercises) by_chapter[e.chapter_dir.substr(0, 2)].push_back(&e);
+  std::istringstream in(readme);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    const auto last = line.rfind(" | ");
+    if (line.size() > 6 && line.rfind("| ", 0) == 0 && line[4] == ' ' && line[5] == '|' && last != std::string::npos &&
+        line.back() == '|' && by_chapter.count(line.substr(2, 2))) {
+      const auto& list = by_chapter[line.substr(2, 2)];
+      int lines = 0;
+      for (const auto* e : list) lines += e->solution_lines;
+      const std::string range = list.size() == 1 ? list.front()->id : list.front()->id + "-" + list.back()->id;
+      line = line.substr(0, last) + fmt::format(" | {} ({}), {} lines |", list.size(), range, lines);
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
@@ -42,6 +70,20 @@ int main(int argc, char** argv) {
         fs::create_directories(path.parent_path());
         rl::write_file_atomic(path, content);
         std::cout << "exgen: wrote " << rel.string() << "\n";
+      }
+    }
+    // README.md's chapter table says how many exercises each chapter has, and their size.
+    const fs::path readme = root / "README.md";
+    if (fs::exists(readme)) {
+      const std::string current = rl::read_file(readme), updated = with_exercise_counts(current, generated);
+      if (current != updated) {
+        ++differences;
+        if (check) {
+          std::cerr << "exgen: README.md's chapter table does not give the exercise counts of solutions/\n";
+        } else {
+          rl::write_file_atomic(readme, updated);
+          std::cout << "exgen: wrote the exercise counts into README.md's chapter table\n";
+        }
       }
     }
     // Stale files: in a generated chapter folder but not generated.

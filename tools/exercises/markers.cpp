@@ -32,12 +32,12 @@ std::string chapter_readme(const std::string& chapter_dir, const std::vector<Exe
       "build/release/bin/check hint <id>  # a hint, if you want one\n```\n\n"
       "The chapter text ([chapters/{}/README.md](../../chapters/{}/README.md)) explains every\n"
       "equation the exercises name. See [exercises/README.md](../README.md) for the workflow.\n\n"
-      "| exercise | what to write | file |\n|---|---|---|\n",
+      "| exercise | what to write | file | lines of code in the solution |\n|---|---|---|---|\n",
       chapter_dir, chapter_dir, chapter_dir.substr(0, 2), list.empty() ? "1.1" : list.front().id, chapter_dir,
       chapter_dir);
   for (const auto& e : list) {
     const std::string file = fs::path(e.file).filename().string();
-    text += fmt::format("| {} | {} | [{}]({}) |\n", e.id, e.title, file, file);
+    text += fmt::format("| {} | {} | [{}]({}) | {} |\n", e.id, e.title, file, file, e.solution_lines);
   }
   return text;
 }
@@ -112,6 +112,8 @@ Generated generate(const fs::path& root) {
                                  "or '// EXERCISE N.k END' on a line of its own)");
       if (open) {
         if (std::regex_match(line, m, hint_re)) current.hints.push_back(m[1].str());
+        else if (line.find_first_not_of(" \t") != std::string::npos && line.find_first_not_of(" \t") != line.find("//"))
+          ++current.solution_lines;  // a line of code, not a blank or comment line
         continue;  // solution code is left out of the exercise
       }
       result += line;

@@ -23,6 +23,7 @@ struct Exercise {
   std::string file;         // path relative to the project root, "solutions/01_value_iteration/x.cpp"
   int line = 0;             // line of the BEGIN marker (1-based)
   std::vector<std::string> hints;
+  int solution_lines = 0;   // lines of code in the solution (not blank, not comments): what the learner writes
 };
 
 struct Generated {
