@@ -31,9 +31,9 @@ rl_exercise_library(06_ddpg SOURCES ddpg.cpp
 rl_exercise_library(07_td3 SOURCES td3.cpp COMMON chapters/07_td3/td3_agent.cpp LINK solutions_06_ddpg)
 # The random walk of Proposition 1: the closed form, the transition matrix and power iteration are the exercises.
 rl_exercise_library(08_random_walk SOURCES closed_form.cpp chain.cpp COMMON chapters/08_random_walk/random_walk.cpp)
-# Conservative TD3: Welch's test (9.1) and the conservative update (9.2) are exercises; the other
+# Conservative TD3: Welch's test (9.1), the conservative update (9.2) and the paired test (9.3) are exercises; the other
 # swap criteria (common/stats) and the rule's hooks (chapters/09_conservative_td3) are not.
-rl_exercise_library(09_conservative_td3 SOURCES welch.cpp conservative_step.cpp
+rl_exercise_library(09_conservative_td3 SOURCES welch.cpp conservative_step.cpp paired.cpp
   COMMON common/stats/swap_test.cpp chapters/09_conservative_td3/conservative.cpp
   LINK solutions_07_td3 Boost::headers)
 # Chapter 10's statistics (common/stats/robust.hpp): the interquartile mean (10.1) and the

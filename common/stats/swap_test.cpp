@@ -1,12 +1,11 @@
 // The swap criteria (see swap_test.hpp). Welch's test itself is exercise 9.1, in
-// solutions/09_conservative_td3/welch.cpp.
+// solutions/09_conservative_td3/welch.cpp, and the paired test exercise 9.3, in paired.cpp there.
 #include "stats/swap_test.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -103,18 +102,11 @@ void paired_criterion(const Test& t, Decision& d) {
     throw std::invalid_argument(fmt::format("paired: needs as many online as target returns, got {} and {}",
                                             t.online.size(), t.target.size()));
   need(d.online, 2, t.c.name, "online");
-  std::vector<double> diff(t.online.size());
-  for (std::size_t i = 0; i < diff.size(); ++i) diff[i] = t.online[i] - t.target[i];
-  const Summary s = summarize(diff);
-  d.dof = s.n - 1;
-  if (s.std == 0) {
-    d.statistic = s.mean > 0 ? HUGE_VAL : (s.mean < 0 ? -HUGE_VAL : 0.0);
-    d.p_value = s.mean > 0 ? 0.0 : 1.0;
-  } else {
-    d.statistic = s.mean / (s.std / std::sqrt(s.n));
-    d.p_value = boost::math::cdf(boost::math::complement(boost::math::students_t(s.n - 1), d.statistic));
-  }
-  d.swap = *d.p_value < t.delta;
+  const WelchResult r = paired_test(t.online, t.target);
+  d.statistic = r.statistic;
+  d.dof = r.dof;
+  d.p_value = r.p_value;
+  d.swap = r.p_value < t.delta;
 }
 
 using Criterion = void (*)(const Test&, Decision&);

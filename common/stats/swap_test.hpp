@@ -29,6 +29,10 @@ struct WelchResult {
   double p_value = 1;    // P(T >= t) under H0 for T ~ Student t(dof)
 };
 WelchResult welch_test(const Summary& x, const Summary& y, double shift = 0.0);
+// The paired one-sided t-test (9.9) on d_i = online_i - target_i: t = mean(d) / (s_d / sqrt(n)),
+// n - 1 degrees of freedom, p = P(T >= t); s_d = 0: t is +-inf or 0 and p is 0 or 1, as in (9.4).
+// Needs as many returns on each side, at least 2 (std::invalid_argument otherwise).
+WelchResult paired_test(const std::vector<double>& online, const std::vector<double>& target);
 
 struct CriterionConfig {
   std::string name = "welch";     // welch, mean, margin, bernstein, bootstrap, paired

@@ -1,6 +1,6 @@
 // Chapter 09's exercises: 9.1 Welch's one-sided t-test (against the reference values of
-// docs/reference/algorithms.md 5.1, computed there with scipy 1.10), and 9.2 the conservative
-// update (swap, keep or escape), checked bit for bit.
+// docs/reference/algorithms.md 5.1, computed there with scipy 1.10), 9.2 the conservative update
+// (swap, keep or escape), checked bit for bit, and 9.3 the paired t-test (9.9), worked by hand.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -110,6 +110,41 @@ TEST_SUITE("ch09") {
   }
   // Not an exercise: the remedy --no-escape-on-tie of chapter 10 restarts the escape's clock only on
   // a tie without spread, the lock of chapter 09 (both actors 1000 on every episode).
+  TEST_CASE("9.3 the paired test on three start states, by hand") {
+    // d = (3-1, 5-2, 4-3) = (2, 3, 1): mean 2, s_d = 1 (ddof 1), t = 2 / (1 / sqrt 3) = 3.4641 with
+    // 2 degrees of freedom. For 2 degrees of freedom P(T >= t) = (1 - t / sqrt(t^2 + 2)) / 2 = 0.037090.
+    const rl::stats::WelchResult r = rl::stats::paired_test({3, 5, 4}, {1, 2, 3});
+    CHECK_MESSAGE(r.statistic == doctest::Approx(3.4641016).epsilon(1e-7), "t = mean(d) / (s_d / sqrt(n)) = 2 sqrt(3)");
+    CHECK_MESSAGE(r.dof == 2, "n - 1 = 2 degrees of freedom: one sample of differences, not Welch's two");
+    CHECK_MESSAGE(r.p_value == doctest::Approx(0.0370900).epsilon(1e-6), "p = P(T_2 >= 3.4641) = 0.037090");
+  }
+
+  TEST_CASE("9.3 the same gap on every start state: no spread, the sign decides") {
+    const rl::stats::WelchResult up = rl::stats::paired_test({11, 21, 31}, {10, 20, 30});
+    CHECK_MESSAGE(std::isinf(up.statistic), "s_d = 0 and d-bar = 1 > 0: t = +inf");
+    CHECK_MESSAGE(up.statistic > 0, "s_d = 0 and d-bar = 1 > 0: t = +inf");
+    CHECK_MESSAGE(up.p_value == 0.0, "s_d = 0 and d-bar > 0: p = 0, a sure improvement");
+    const rl::stats::WelchResult same = rl::stats::paired_test({5, 7}, {5, 7});
+    CHECK_MESSAGE(same.statistic == 0.0, "d = 0 everywhere: t = 0");
+    CHECK_MESSAGE(same.p_value == 1.0, "d = 0 everywhere: p = 1, never a swap");
+    const rl::stats::WelchResult down = rl::stats::paired_test({9, 19}, {10, 20});
+    CHECK_MESSAGE((std::isinf(down.statistic) && down.statistic < 0), "s_d = 0 and d-bar < 0: t = -inf");
+    CHECK_MESSAGE(down.p_value == 1.0, "s_d = 0 and d-bar < 0: p = 1");
+  }
+
+  TEST_CASE("9.3 pairing removes the start states' spread that Welch's test sees") {
+    // The online actor is 10 better on every start, but the starts themselves range over 2000:
+    // Welch's test cannot tell (p near 0.5); the paired test on the differences can.
+    const std::vector<double> target = {1000, 3000, 1500, 2500, 2000, 1200, 2800, 1800};
+    std::vector<double> online = target;
+    for (std::size_t i = 0; i < online.size(); ++i) online[i] += 10 + (i % 2 == 0 ? 1.0 : -1.0);
+    const auto welch = rl::stats::welch_test(summary(online), summary(target));
+    const auto paired = rl::stats::paired_test(online, target);
+    CHECK_MESSAGE(welch.p_value > 0.4, "Welch compares two spreads of about 700: a gap of 10 is invisible");
+    CHECK_MESSAGE(paired.p_value < 1e-6, "the differences are 11, 9, 11, 9, ...: mean 10, s_d about 1, p tiny");
+    CHECK_MESSAGE(paired.dof == 7, "8 pairs: 7 degrees of freedom");
+  }
+
   TEST_CASE("the tie rule: only equal means with zero spread on both sides are a flat tie") {
     rl::stats::Decision d;
     d.online = {10, 1000, 0};
