@@ -10,10 +10,10 @@ rl_exercise_library(03_neural_networks SOURCES backward.cpp adam_update.cpp
   # oneDNN's kernels (nn/matmul.cpp); gomp for omp_set_num_threads (oneDNN's threads are OpenMP's)
   LINK DNNL::dnnl gomp)
 rl_exercise_library(04_dqn SOURCES dqn.cpp sum_tree.cpp LINK solutions_03_neural_networks)
-# The MuJoCo task layer (common/tasks, common/rl/evaluation) plus Hopper's reward and termination,
+# The MuJoCo task layer (common/tasks, common/rl/evaluation) plus Hopper's and InvertedDoublePendulum's rules,
 # which a learner writes in chapter 05. Every chapter from 05 on links solutions_05_mujoco_tasks.
 find_package(Threads REQUIRED)
-rl_exercise_library(05_mujoco_tasks SOURCES hopper_rules.cpp
+rl_exercise_library(05_mujoco_tasks SOURCES hopper_rules.cpp pendulum_rules.cpp
   COMMON common/tasks/mujoco_task.cpp common/tasks/task_list.cpp common/tasks/hopper.cpp
          common/tasks/walker2d.cpp common/tasks/half_cheetah.cpp common/tasks/ant.cpp
          common/tasks/inverted_pendulum.cpp common/tasks/inverted_double_pendulum.cpp

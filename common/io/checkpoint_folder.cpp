@@ -122,10 +122,10 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
       return fmt::format("MANIFEST: line {} is malformed; allowed: SIZE FNV1A64-HEX NAME", k + 1);
     // A plain file name of this folder: a manifest edited by hand must not make --resume read
     // (or trust) a file elsewhere.
-    if (name == kManifest || name == "." || name == ".." ||
+    if (name == kManifest || name == "." || name == ".." || name.size() > 255 ||
         name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
-      return fmt::format("MANIFEST: '{}' is not the name of a file in the checkpoint; allowed: letters, digits, '.', '_', '-'",
-                         name);
+      return fmt::format("MANIFEST: '{}' is not the name of a file in the checkpoint; allowed: up to 255 letters, digits, "
+                         "'.', '_', '-'", name.substr(0, 300));
     if (listed.count(name)) return fmt::format("MANIFEST: '{}' is listed twice", name);
     listed[name] = true;
     const fs::path f = checkpoint / name;

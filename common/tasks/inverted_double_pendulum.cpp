@@ -1,12 +1,14 @@
 // InvertedDoublePendulum-v2: balance two poles in series on a cart (model:
 // inverted_double_pendulum.xml). obs (11) = cart x, sin and cos of both hinge angles,
 // clip(qvel, -10, 10), clip(qfrc_constraint, -10, 10). Reward 10 minus the tip's distance from
-// (0, 2) and a velocity penalty; ends when the tip's height y <= 1.
+// (0, 2) and a velocity penalty; ends when the tip's height y <= 1. The reward and termination are
+// chapter 05's exercise 5.3 (solutions/05_mujoco_tasks/pendulum_rules.cpp).
 #include <algorithm>
 #include <cmath>
 
 #include <mujoco/mujoco.h>
 
+#include "05_mujoco_tasks/pendulum_rules.hpp"
 #include "tasks/task_list.hpp"
 
 namespace rl {
@@ -29,11 +31,9 @@ class InvertedDoublePendulum final : public MujocoTask {
   void reward_and_done(std::span<const double>, double, StepResult& r) const override {
     // site_xpos after mj_step is the tip at the start of the last substep, as v2 read it.
     const double x = data_->site_xpos[3 * tip_], y = data_->site_xpos[3 * tip_ + 2];
-    const double w1 = data_->qvel[1], w2 = data_->qvel[2];
-    r.terms.healthy = 10.0;
-    r.terms.distance = -(0.01 * x * x + (y - 2) * (y - 2));
-    r.terms.velocity = -(1e-3 * w1 * w1 + 5e-3 * w2 * w2);
-    r.terminated = y <= 1;
+    const ch05::StepRule rule = ch05::double_pendulum_rule(x, y, data_->qvel[1], data_->qvel[2]);
+    r.terms = rule.terms;
+    r.terminated = rule.terminated;
   }
   int observation_entries() const override { return 1 + 2 * (model_->nq - 1) + 2 * model_->nv; }
   void observe(double* obs) const override {  // the cart, sin and cos of the hinges, qvel and qfrc_constraint clipped

@@ -1,5 +1,6 @@
 // Chapter 05's exercises: Hopper's reward (5.1) and termination (5.2), against values worked out
-// by hand from gym v0.21 hopper.py (docs/reference/tasks.md 1.3), and inside the real task.
+// by hand from gym v0.21 hopper.py (docs/reference/tasks.md 1.3), and inside the real task; and
+// InvertedDoublePendulum's reward and termination (5.7), by hand and inside the real task.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "05_mujoco_tasks/hopper_rules.hpp"
+#include "05_mujoco_tasks/pendulum_rules.hpp"
 
 namespace {
 const std::vector<double> kStanding = {0.0, 1.25, 0.0, 0.0, 0.0, 0.0};
@@ -74,5 +76,49 @@ TEST_SUITE("ch05") {
     }
     CHECK(task->done());
     CHECK(steps < 1000);  // full torque on every joint topples the hopper long before the time limit
+  }
+
+  TEST_CASE("5.3 InvertedDoublePendulum's reward, by hand") {
+    // Upright and still, the tip at (0, 2): only the alive bonus.
+    const ch05::StepRule best = ch05::double_pendulum_rule(0.0, 2.0, 0.0, 0.0);
+    CHECK_MESSAGE(best.terms.healthy == 10.0, "the alive bonus is 10 on every step");
+    CHECK_MESSAGE(best.terms.distance == 0.0, "the tip at (0, 2) is at no distance from (0, 2)");
+    CHECK_MESSAGE(best.terms.velocity == 0.0, "still hinges cost nothing");
+    CHECK_MESSAGE(!best.terminated, "a tip at height 2 has not fallen");
+    // x = 1, y = 1.5, w1 = 2, w2 = -1: distance -(0.01 * 1 + 0.5^2) = -0.26, velocity
+    // -(1e-3 * 4 + 5e-3 * 1) = -0.009, reward 10 - 0.26 - 0.009 = 9.731.
+    const ch05::StepRule r = ch05::double_pendulum_rule(1.0, 1.5, 2.0, -1.0);
+    CHECK_MESSAGE(r.terms.distance == doctest::Approx(-0.26), "-(0.01 x^2 + (y - 2)^2) = -(0.01 + 0.25)");
+    CHECK_MESSAGE(r.terms.velocity == doctest::Approx(-0.009), "-(1e-3 w1^2 + 5e-3 w2^2) = -(0.004 + 0.005)");
+    CHECK_MESSAGE(r.terms.sum() == doctest::Approx(9.731), "10 - 0.26 - 0.009");
+    CHECK_MESSAGE(r.terms.forward == 0.0, "no forward or control term in this task");
+    CHECK_MESSAGE(r.terms.control == 0.0, "no forward or control term in this task");
+  }
+
+  TEST_CASE("5.3 InvertedDoublePendulum ends when the tip is at height 1 or below") {
+    CHECK_MESSAGE(ch05::double_pendulum_rule(0.0, 1.0, 0.0, 0.0).terminated, "y = 1 is y <= 1: fallen");
+    CHECK_MESSAGE(!ch05::double_pendulum_rule(0.0, 1.0001, 0.0, 0.0).terminated, "y = 1.0001 is still up");
+    CHECK_MESSAGE(ch05::double_pendulum_rule(0.3, 0.2, 5.0, 5.0).terminated, "a tip near the cart has fallen");
+    // The distance is a cost, not a reward: a tip far to the side or low pays for it even while up.
+    CHECK_MESSAGE(ch05::double_pendulum_rule(5.0, 1.2, 0.0, 0.0).terms.distance == doctest::Approx(-0.89),
+                  "-(0.01 * 25 + 0.8^2) = -0.89");
+  }
+
+  TEST_CASE("5.3 the InvertedDoublePendulum task uses the rule") {
+    auto task = rl::make_task("InvertedDoublePendulum");
+    rl::Rng rng(3);
+    task->reset(rng);
+    const std::vector<double> still = {0.0};
+    const rl::StepResult first = task->step(std::span<const double>(still));
+    CHECK_MESSAGE(first.terms.healthy == 10.0, "the task's step pays the rule's alive bonus");
+    CHECK_MESSAGE(first.terms.distance < 0.0, "near the start the tip is below y = 2: a distance cost");
+    CHECK_MESSAGE(first.terms.distance > -1.0, "near the start the tip is about 1.2 high, not fallen");
+    int steps = 1;
+    const std::vector<double> push = {1.0};
+    while (!task->done() && steps < 1000) {
+      task->step(std::span<const double>(push));
+      ++steps;
+    }
+    CHECK_MESSAGE(steps < 1000, "a cart pushed one way the whole time lets the poles fall before the time limit");
   }
 }

@@ -116,7 +116,12 @@ TEST_SUITE("common") {
       return rl::CheckpointFolder::verify(cp);
     };
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " ../outside\n") ==
-          "MANIFEST: '../outside' is not the name of a file in the checkpoint; allowed: letters, digits, '.', '_', '-'");
+          "MANIFEST: '../outside' is not the name of a file in the checkpoint; allowed: up to 255 letters, digits, '.', "
+          "'_', '-'");
+    // A name longer than a file name can be (found by fuzz_checkpoint_manifest: the file system refused it
+    // with an exception, not a message).
+    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " " + std::string(300, 'a') + "\n")
+              .find("is not the name of a file in the checkpoint") != std::string::npos);
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + state_line) == "MANIFEST: 'state.bin' is listed twice");
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " MANIFEST\n").find("'MANIFEST' is not the name") !=
           std::string::npos);
