@@ -78,9 +78,11 @@ if want ch09 && [ -d "$data/ch09/ctd3-no-escape" ]; then
   echo "+ gnuplot figures/ch09_figure3.gp (algos: ctd3 ctd3-no-escape) -> $dest/png/"
   gnuplot -e "data='$data'; out='$dest/png'; name='ch09_no_escape'; algos='ctd3 ctd3-no-escape'" figures/ch09_figure3.gp
 fi
-# Chapter 10's Figure 2, the method's diagram, from its Graphviz source.
-if want ch10; then
-  echo "+ dot figures/ch10_figure2.dot -> $dest/png/ch10_figure2.png"
-  dot -Tpng figures/ch10_figure2.dot -o "$dest/png/ch10_figure2.png"
-fi
+# The diagrams (chapters 04, 07, 09, and chapter 10's Figure 2, the method's), from their Graphviz sources.
+for source in figures/*.dot; do
+  name=$(basename "$source" .dot)
+  want "${name%%_*}" || continue
+  echo "+ dot $source -> $dest/png/$name.png"
+  dot -Tpng "$source" -o "$dest/png/$name.png"
+done
 echo "figures in $dest/png/"
