@@ -22,7 +22,7 @@ mkdir -p "$work/artifacts"
 one() {
   local h=$1 inputs=(tests/fuzz/corpus/$1)
   [ -d "tests/fuzz/regressions/$h" ] && inputs+=("tests/fuzz/regressions/$h")
-  rm -rf "$work/found/$h" && mkdir -p "$work/found/$h"
+  rm -rf "$work/found/$h" "$work/artifacts/$h-"* && mkdir -p "$work/found/$h"
   build/fuzz/bin/fuzz_"$h" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$work/artifacts/$h-" "$work/found/$h" "${inputs[@]}" > "$work/$h.log" 2>&1 || true
 }
