@@ -16,16 +16,18 @@
 
 namespace ch06 {
 
+// DDPG's settings (sfujim/TD3's defaults). Each one's documentation is its --help text, in
+// add_ddpg_settings (06_ddpg/settings.hpp): one doc per setting.
 struct DdpgConfig {
-  std::vector<int> hidden = {256, 256};  // hidden layer sizes of actor and critic
-  int action_layer = 0;                  // 0: action at the critic's input (TD3's DDPG); 1: at layer 2 (original)
-  std::string init = "pytorch";          // pytorch (U(+-1/sqrt(fan_in))) or ddpg (final layers U(+-3e-3))
-  double actor_learning_rate = 3e-4;     // Adam
-  double critic_learning_rate = 3e-4;    // Adam
-  double critic_weight_decay = 0.0;      // L2 on the critic (original DDPG: 1e-2)
-  double gamma = 0.99;                   // discount
-  double tau = 0.005;                    // Polyak rate of the targets
-  bool actor_through_target_critic = false;  // errata 11: the paper's literal grad Q_phi-(s, pi(s))
+  std::vector<int> hidden = {256, 256};
+  int action_layer = 0;
+  std::string init = "pytorch";
+  double actor_learning_rate = 3e-4;
+  double critic_learning_rate = 3e-4;
+  double critic_weight_decay = 0.0;
+  double gamma = 0.99;
+  double tau = 0.005;
+  bool actor_through_target_critic = false;
 };
 
 // eq. (6.1): y = r + gamma (1 - terminated) next_q, column by column; all (1 x B). Exercise 6.1.

@@ -14,7 +14,9 @@ inline void add_ddpg_settings(rl::Cli& cli, DdpgConfig& c) {
   cli.setting("--hidden", c.hidden, "hidden layer sizes of actor and critics")->check(rl::in_range(1, 65536));
   cli.setting("--action-layer", c.action_layer, "critic layer the action enters: 0 input (TD3), 1 second (original DDPG)")
       ->check(rl::in_range(0, 1));
-  cli.setting("--init", c.init, "initialisation")->check(rl::one_of({"pytorch", "ddpg"}));
+  cli.setting("--init", c.init,
+              "initialisation: pytorch, every layer U(+-1/sqrt(fan_in)); ddpg, the same but the final layers U(+-3e-3)")
+      ->check(rl::one_of({"pytorch", "ddpg"}));
   cli.setting("--actor-learning-rate", c.actor_learning_rate, "actor's Adam learning rate")
       ->check(rl::in_range(0, 1, rl::kOpenLow));
   cli.setting("--critic-learning-rate", c.critic_learning_rate, "critics' Adam learning rate")
@@ -24,7 +26,8 @@ inline void add_ddpg_settings(rl::Cli& cli, DdpgConfig& c) {
   cli.setting("--gamma", c.gamma, "discount factor")->check(rl::in_range(0, 1, rl::kOpenHigh));
   cli.setting("--tau", c.tau, "Polyak rate of the targets")->check(rl::in_range(0, 1));
   cli.flag_setting("--actor-through-target-critic", c.actor_through_target_critic,
-                   "the paper's literal actor gradient through the target critic (errata 11); default: the online critic");
+                   "the paper's literal actor gradient through the target critic, grad Q_phi-(s, pi(s)) (errata 11); "
+                   "default: the online critic");
 }
 
 // ch06_ddpg's presets: every one starts with 10,000 uniform random steps and the first update

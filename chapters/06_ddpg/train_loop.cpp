@@ -42,31 +42,31 @@ class AddElapsed {
 }  // namespace
 
 void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
-  cli.setting("--task", cfg.task, "MuJoCo task")->check(rl::one_of(rl::task_names()));
-  cli.setting("--total-timesteps", cfg.total_timesteps, "environment steps")->check(rl::in_range(1, 1e9));
+  cli.setting("--task", cfg.task, "one of the six MuJoCo tasks")->check(rl::one_of(rl::task_names()));
+  cli.setting("--total-timesteps", cfg.total_timesteps, "environment steps (evaluation steps not counted, unless --eval-in-budget)")->check(rl::in_range(1, 1e9));
   cli.setting("--random-steps", cfg.random_steps, "uniform random actions for the first steps")->check(rl::at_least(0));
   cli.setting("--learning-starts", cfg.learning_starts, "environment steps before the first gradient step")
       ->check(rl::at_least(0));
-  cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity")->check(rl::in_range(1, 1e8));
+  cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity (first in, first out)")->check(rl::in_range(1, 1e8));
   cli.setting("--batch-size", cfg.batch_size, "transitions per gradient step")->check(rl::in_range(1, 65536));
-  cli.setting("--exploration", cfg.exploration, "exploration noise")->check(rl::one_of({"gaussian", "ou"}));
+  cli.setting("--exploration", cfg.exploration, "exploration noise: gaussian, N(0, exploration_noise^2); or ou, Ornstein-Uhlenbeck")->check(rl::one_of({"gaussian", "ou"}));
   cli.setting("--exploration-noise", cfg.exploration_noise, "sigma of the exploration noise ([-1, 1] units)")
       ->check(rl::in_range(0, 10));
-  cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion")->check(rl::in_range(0, 1));
-  cli.setting("--ou-sigma", cfg.ou_sigma, "Ornstein-Uhlenbeck noise scale")->check(rl::in_range(0, 10));
-  cli.setting("--train-schedule", cfg.train_schedule, "step: one update per step; episode: at each episode's end")
+  cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion (original DDPG)")->check(rl::in_range(0, 1));
+  cli.setting("--ou-sigma", cfg.ou_sigma, "Ornstein-Uhlenbeck noise scale (original DDPG)")->check(rl::in_range(0, 10));
+  cli.setting("--train-schedule", cfg.train_schedule, "step: one update per environment step; episode: as many updates as the episode had steps, at its end")
       ->check(rl::one_of({"step", "episode"}));
   cli.flag_setting("--timeout-terminal", cfg.timeout_terminal,
                    "store time-limit ends as terminal (errata 9); the default bootstraps through them");
-  cli.flag_setting("--contact-forces", cfg.contact_forces, "Ant: compute cfrc_ext as v2 did (chapter 05)");
+  cli.flag_setting("--contact-forces", cfg.contact_forces, "Ant: compute cfrc_ext with mj_rnePostConstraint, as v2 on MuJoCo 1.50 did (chapter 05)");
   cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
-  cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation")
+  cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation (the swap test's sample)")
       ->check(rl::in_range(1, 10000));
   cli.setting("--report-episodes", cfg.report_episodes,
               "episodes per actor per evaluation for the reported curve, of which the first --eval-episodes are "
               "the swap test's (0: --eval-episodes)")
       ->check(rl::in_range(0, 10000));
-  cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor");
+  cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor (Appendix C)");
   cli.flag_setting("--eval-in-budget", cfg.eval_in_budget,
                    "count evaluation steps towards --total-timesteps (errata 9); the default does not");
   cli.flag_setting("--store-eval", cfg.store_eval,

@@ -37,32 +37,34 @@
 
 namespace ch06 {
 
+// The loop's settings. Each one's documentation is its --help text, in add_loop_settings
+// (train_loop.cpp): one doc per setting.
 struct LoopConfig {
-  std::string task = "Hopper";             // one of the six MuJoCo tasks
-  std::int64_t total_timesteps = 1000000;  // environment steps (evaluation steps not counted)
-  std::int64_t random_steps = 10000;       // uniform random actions for the first steps
-  std::int64_t learning_starts = 10000;    // environment steps before the first gradient step
-  std::int64_t buffer_size = 1000000;      // replay capacity (FIFO)
-  int batch_size = 256;                    // transitions per gradient step
-  std::string exploration = "gaussian";    // gaussian: N(0, exploration_noise^2); ou: Ornstein-Uhlenbeck
-  double exploration_noise = 0.1;          // sigma of the exploration noise, in [-1, 1] action units
-  double ou_theta = 0.15;                  // OU mean reversion (original DDPG)
-  double ou_sigma = 0.2;                   // OU noise scale (original DDPG)
-  std::string train_schedule = "step";     // step: 1 update per env step; episode: episode_length updates at its end
-  bool timeout_terminal = false;           // store time-limit ends as terminal (errata 9; default bootstraps)
-  bool contact_forces = true;              // Ant: cfrc_ext via mj_rnePostConstraint (chapter 05)
-  std::int64_t eval_freq = 5000;           // environment steps between evaluations
-  int eval_episodes = 10;                  // deterministic episodes per actor per evaluation (the swap test's sample)
-  int report_episodes = 0;                 // episodes per actor for the reported curve; 0: eval_episodes
-  bool eval_target = true;                 // also evaluate the target actor (Appendix C)
-  int eval_threads = 1;                    // threads that step the evaluation copies
-  bool paired_evaluation = false;          // evaluate both actors from the same start states
-  bool eval_in_budget = false;             // evaluation steps count towards total_timesteps (errata 9; default: not)
-  bool store_eval = false;                 // evaluation transitions enter the replay buffer (errata 9; default: not)
-  std::int64_t checkpoint_freq = 50000;    // environment steps between checkpoints
-  int log_losses_every = 1000;             // gradient steps between rows of losses.csv
-  std::string backend = rl::nn::kDefaultBackend;  // the network layer's matrix library (nn/backend.hpp)
-  bool check_finite = true;                // a NaN or infinity in an observation, a loss or an actor ends the run as diverged
+  std::string task = "Hopper";
+  std::int64_t total_timesteps = 1000000;
+  std::int64_t random_steps = 10000;
+  std::int64_t learning_starts = 10000;
+  std::int64_t buffer_size = 1000000;
+  int batch_size = 256;
+  std::string exploration = "gaussian";
+  double exploration_noise = 0.1;
+  double ou_theta = 0.15;
+  double ou_sigma = 0.2;
+  std::string train_schedule = "step";
+  bool timeout_terminal = false;
+  bool contact_forces = true;
+  std::int64_t eval_freq = 5000;
+  int eval_episodes = 10;
+  int report_episodes = 0;
+  bool eval_target = true;
+  int eval_threads = 1;
+  bool paired_evaluation = false;
+  bool eval_in_budget = false;
+  bool store_eval = false;
+  std::int64_t checkpoint_freq = 50000;
+  int log_losses_every = 1000;
+  std::string backend = rl::nn::kDefaultBackend;
+  bool check_finite = true;
 };
 
 // The replay buffer's capacity: buffer_size, or fewer if the run cannot store that many: its

@@ -9,10 +9,14 @@ namespace ch07 {
 
 inline void add_td3_settings(rl::Cli& cli, Td3Config& td3) {
   ch06::add_ddpg_settings(cli, td3.base);
-  cli.setting("--policy-noise", td3.policy_noise, "sigma of the target smoothing noise")->check(rl::in_range(0, 10));
-  cli.setting("--noise-clip", td3.noise_clip, "the smoothing noise is clipped to +-noise_clip")->check(rl::in_range(0, 10));
-  cli.setting("--policy-frequency", td3.policy_frequency, "critic steps per actor step")->check(rl::in_range(1, 1000));
-  cli.setting("--target-noise", td3.target_noise, "smoothing noise: gaussian (TD3) or beta (2 Beta(4,4) - 1) * noise_clip")
+  cli.setting("--policy-noise", td3.policy_noise, "sigma of the target smoothing noise (7.1), in [-1, 1] action units")
+      ->check(rl::in_range(0, 10));
+  cli.setting("--noise-clip", td3.noise_clip, "c of (7.1): the smoothing noise is clipped to [-c, c]")
+      ->check(rl::in_range(0, 10));
+  cli.setting("--policy-frequency", td3.policy_frequency, "d of (7.3): critic steps per actor step")
+      ->check(rl::in_range(1, 1000));
+  cli.setting("--target-noise", td3.target_noise,
+              "smoothing noise: gaussian, clip(N(0, sigma^2), -c, c) (TD3); or beta, (2 Beta(4,4) - 1) c (the C-TD3 code)")
       ->check(rl::one_of({"gaussian", "beta"}));
 }
 

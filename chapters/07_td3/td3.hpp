@@ -16,12 +16,14 @@ namespace ch07 {
 
 using ch06::Matrix;
 
+// TD3's settings on top of DDPG's. Each one's documentation is its --help text, in add_td3_settings
+// (07_td3/settings.hpp): one doc per setting.
 struct Td3Config {
-  ch06::DdpgConfig base;            // networks, learning rates, gamma, tau (sfujim/TD3 defaults)
-  double policy_noise = 0.2;        // sigma of the target smoothing noise (in [-1, 1] action units)
-  double noise_clip = 0.5;          // c: the noise is clipped to [-c, c]
-  int policy_frequency = 2;         // d: critic steps per actor step
-  std::string target_noise = "gaussian";  // gaussian: clip(N(0, sigma^2), -c, c); beta: (2 Beta(4,4) - 1) c (the C-TD3 code)
+  ch06::DdpgConfig base;
+  double policy_noise = 0.2;
+  double noise_clip = 0.5;
+  int policy_frequency = 2;
+  std::string target_noise = "gaussian";
 };
 
 // eq. (7.1): out = clip(target_action + clip(noise, -noise_clip, noise_clip), -1, 1); all (act x B).

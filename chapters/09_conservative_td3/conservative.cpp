@@ -1,10 +1,61 @@
-// The conservative rule as hooks of the off-policy loop: which actor collects, the swap test after
-// each evaluation, its row of swaps.csv, and its state in the checkpoint.
+// Chapter 09's settings, and the conservative rule as hooks of the off-policy loop: which actor
+// collects, the swap test after each evaluation, its row of swaps.csv, and its state in the checkpoint.
 #include "09_conservative_td3/conservative.hpp"
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
 namespace ch09 {
+
+void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons) {
+  cli.setting("--criterion", cons.criterion.name, "swap criterion (see the chapter's table of criteria)")
+      ->check(rl::one_of(rl::stats::criterion_names()));
+  cli.setting("--confidence", cons.criterion.confidence, "1 - delta: the confidence a swap needs")
+      ->check(rl::in_range(0, 1, rl::kOpen));
+  cli.setting("--margin", cons.criterion.margin, "margin criterion: eps (absolute; relative with --relative-margin)")
+      ->check(rl::in_range(0, 1e12));
+  cli.flag_setting("--relative-margin", cons.criterion.relative_margin, "margin: eps = margin * |target mean|");
+  cli.setting("--range", cons.range, "bernstein: the returns' range LO,HI (or LO HI)");
+  cli.setting("--bootstrap-resamples", cons.criterion.bootstrap_resamples, "bootstrap: resamples")
+      ->check(rl::in_range(1, 10000000));
+  cli.setting("--swap-start", cons.swap_start,
+              "environment steps before the first swap test; the target actor is averaged as in TD3 until then")
+      ->check(rl::at_least(0));
+  cli.setting("--max-steps-without-swap", cons.max_steps_without_swap,
+              "steps without a swap before the parameter-noise escape, online <- target + noise (0: never)")
+      ->check(rl::at_least(0));
+  cli.setting("--param-noise", cons.param_noise,
+              "sigma of the escape's parameter noise (errata 6: the authors' code's 0.01, not the text's 1)")
+      ->check(rl::in_range(0, 10));
+  cli.setting("--trust-region", cons.trust_region,
+              "lambda of the trust-region term lambda * ||pi(s) - pi_target(s)||^2 in the actor loss (9.7)")
+      ->check(rl::in_range(0, 1e6));
+  cli.setting("--collect", cons.collect,
+              "which actor collects data: alternate (per episode), alternate-step, online or target")
+      ->check(rl::one_of({"alternate", "alternate-step", "online", "target"}));
+  cli.flag_setting("--swap-critic", cons.swap_critic, "also hard-copy the critics into their targets on a swap");
+  cli.flag_setting("--escape-on-tie", cons.escape_on_tie,
+                   "escape on schedule even when both actors scored the same return on every test episode (off: such a "
+                   "tie restarts the escape's clock)");
+}
+
+void check_conservative_config(ConservativeConfig& cons, const ch06::LoopConfig& loop) {
+  if (cons.range.size() != 2) throw rl::UsageError("--range: needs two numbers LO,HI");
+  cons.criterion.range_low = cons.range[0];
+  cons.criterion.range_high = cons.range[1];
+  const std::string& name = cons.criterion.name;
+  if (name == "bernstein" && !(cons.range[1] > cons.range[0]))
+    throw rl::UsageError("--criterion bernstein needs --range LO,HI with LO < HI (the returns' known range)");
+  if (name == "paired" && !loop.paired_evaluation)
+    throw rl::UsageError("--criterion paired needs --paired-evaluation (both actors on the same start states)");
+  if (!loop.eval_target) throw rl::UsageError("--no-eval-target: the swap test needs the target actor's returns");
+  if (loop.eval_episodes < 2 && name != "mean" && name != "bootstrap")
+    throw rl::UsageError(fmt::format("--eval-episodes {}: the {} criterion needs at least 2; allowed: >= 2",
+                                     loop.eval_episodes, name));
+}
 namespace {
 
 std::string number(std::optional<double> x) {

@@ -21,18 +21,26 @@
 
 namespace ch09 {
 
+// Chapter 09's settings. Each one's documentation is its --help text, in add_conservative_settings
+// (one doc per setting; the values the paper and the authors' code use are in the README).
 struct ConservativeConfig {
-  rl::stats::CriterionConfig criterion;        // --criterion, --confidence (1 - delta), --margin, --range
-  std::int64_t swap_start = 10000;             // environment steps before the first swap test
-  std::int64_t max_steps_without_swap = 20000; // then online <- target + noise; 0: never
-  double param_noise = 0.01;                   // sigma of that noise (errata 6: the code's 0.01, not the text's 1)
-  double trust_region = 0.0;                   // lambda of lambda * ||pi(s) - pi_target(s)||^2 (the code's 0)
-  std::string collect = "alternate";           // alternate (per episode), alternate-step, online, target
-  bool swap_critic = false;                    // also hard-copy the critics into their targets on a swap
-  // A remedy (chapter 10), off by default: false makes an exact tie with no spread (both actors the
-  // same return in every test episode, e.g. 1000 on InvertedPendulum) restart the escape's clock.
+  rl::stats::CriterionConfig criterion;  // its range is set from `range` by check_conservative_config
+  std::vector<double> range = {0.0, 0.0};
+  std::int64_t swap_start = 10000;
+  std::int64_t max_steps_without_swap = 20000;
+  double param_noise = 0.01;
+  double trust_region = 0.0;
+  std::string collect = "alternate";
+  bool swap_critic = false;
   bool escape_on_tie = true;
 };
+
+// Registers the settings above on the command line (flag names from docs/interfaces.md).
+void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons);
+
+// After parsing: copies --range into the criterion, then refuses, one UsageError each, the settings
+// that contradict each other or the loop's (a criterion without what it needs).
+void check_conservative_config(ConservativeConfig& cons, const ch06::LoopConfig& loop);
 
 // What one test did to the actors.
 enum class Outcome { kKeep, kSwap, kEscape };

@@ -39,42 +39,11 @@ int main(int argc, char** argv) {
     cli.setting("--base", base, "the base algorithm the rule wraps (errata 14)")->check(rl::one_of({"td3", "ddpg"}));
     ch06::add_loop_settings(cli, loop);
     ch07::add_td3_settings(cli, td3);
-    cli.setting("--criterion", cons.criterion.name, "swap criterion")->check(rl::one_of(rl::stats::criterion_names()));
-    cli.setting("--confidence", cons.criterion.confidence, "1 - delta: the confidence a swap needs")
-        ->check(rl::in_range(0, 1, rl::kOpen));
-    cli.setting("--margin", cons.criterion.margin, "margin criterion: eps (absolute; relative with --relative-margin)")
-        ->check(rl::in_range(0, 1e12));
-    cli.flag_setting("--relative-margin", cons.criterion.relative_margin, "margin: eps = margin * |target mean|");
-    std::vector<double> range = {0.0, 0.0};
-    cli.setting("--range", range, "bernstein: the returns' range LO,HI (or LO HI)");
-    cli.setting("--bootstrap-resamples", cons.criterion.bootstrap_resamples, "bootstrap: resamples")
-        ->check(rl::in_range(1, 10000000));
-    cli.setting("--swap-start", cons.swap_start, "environment steps before the first swap test")->check(rl::at_least(0));
-    cli.setting("--max-steps-without-swap", cons.max_steps_without_swap,
-                "steps without a swap before the parameter-noise escape (0: never)")->check(rl::at_least(0));
-    cli.setting("--param-noise", cons.param_noise, "sigma of the escape's parameter noise")->check(rl::in_range(0, 10));
-    cli.setting("--trust-region", cons.trust_region, "lambda of the trust-region term in the actor loss")
-        ->check(rl::in_range(0, 1e6));
-    cli.setting("--collect", cons.collect, "which actor collects data")
-        ->check(rl::one_of({"alternate", "alternate-step", "online", "target"}));
-    cli.flag_setting("--swap-critic", cons.swap_critic, "also hard-copy the critics into their targets on a swap");
-    cli.flag_setting("--escape-on-tie", cons.escape_on_tie,
-                     "escape on schedule even when both actors scored the same return on every test episode (off: such a "
-                     "tie restarts the escape's clock)");
+    ch09::add_conservative_settings(cli, cons);
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
     rl::nn::set_backend(loop.backend);  // before the first product
-    if (range.size() != 2) throw rl::UsageError("--range: needs two numbers LO,HI");
-    cons.criterion.range_low = range[0];
-    cons.criterion.range_high = range[1];
-    if (cons.criterion.name == "bernstein" && !(range[1] > range[0]))
-      throw rl::UsageError("--criterion bernstein needs --range LO,HI with LO < HI (the returns' known range)");
-    if (cons.criterion.name == "paired" && !loop.paired_evaluation)
-      throw rl::UsageError("--criterion paired needs --paired-evaluation (both actors on the same start states)");
-    if (!loop.eval_target) throw rl::UsageError("--no-eval-target: the swap test needs the target actor's returns");
-    if (loop.eval_episodes < 2 && cons.criterion.name != "mean" && cons.criterion.name != "bootstrap")
-      throw rl::UsageError(fmt::format("--eval-episodes {}: the {} criterion needs at least 2; allowed: >= 2",
-                                       loop.eval_episodes, cons.criterion.name));
+    ch09::check_conservative_config(cons, loop);
     const std::string algo = base == "td3" ? "ctd3" : "cddpg";
     const auto default_path = rl::default_run_path(algo, loop.task, preset, run.seed);
     if (rl::RunFolder::finished_already(run, default_path)) return 0;
