@@ -14,3 +14,7 @@ set linetype 2 lc rgb "#d62728"
 set linetype 3 lc rgb "#2ca02c"
 set linetype 4 lc rgb "#9467bd"
 set linetype 5 lc rgb "#ff7f0e"
+# One colour per seed, the same seed the same colour in every figure (Tableau 10); the mean over
+# seeds is thick black. Keys go below the plot, where they cover no data.
+seedcolor(k) = word("#1f77b4 #ff7f0e #2ca02c #d62728 #9467bd #8c564b #e377c2 #7f7f7f #bcbd22 #17becf", (k - 1) % 10 + 1)
+meancolor = "#000000"
