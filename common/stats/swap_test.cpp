@@ -98,11 +98,7 @@ void bootstrap_criterion(const Test& t, Decision& d) {
 
 // paired (9.9): a one-sided t-test on the per-episode differences (both actors on the same starts).
 void paired_criterion(const Test& t, Decision& d) {
-  if (t.online.size() != t.target.size())
-    throw std::invalid_argument(fmt::format("paired: needs as many online as target returns, got {} and {}",
-                                            t.online.size(), t.target.size()));
-  need(d.online, 2, t.c.name, "online");
-  const WelchResult r = paired_test(t.online, t.target);
+  const WelchResult r = paired_test(t.online, t.target);  // it refuses unequal sizes and fewer than 2 pairs
   d.statistic = r.statistic;
   d.dof = r.dof;
   d.p_value = r.p_value;

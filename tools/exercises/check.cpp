@@ -163,20 +163,22 @@ int main(int argc, char** argv) {
     const bool verbose = !what.empty() && !shipped;
     int bad = 0;
     std::set<std::string> shown_errors;
+    auto print_row = [](const rl::exercises::Exercise& e, const std::string& state) {
+      fmt::print("{:<5} {:<28} {:>3} {:<5}  {}\n", e.id, state, e.solution_lines, e.solution_lines == 1 ? "line" : "lines",
+                 e.title);
+    };
     for (const auto& e : chosen) {
       const std::string& errors = compile_errors[e.chapter_dir];
       if (!errors.empty()) {
         ++bad;
-        fmt::print("{:<5} {:<28} {:>3} {:<5}  {}\n", e.id, "does not compile", e.solution_lines,
-                   e.solution_lines == 1 ? "line" : "lines", e.title);
+        print_row(e, "does not compile");
         if (verbose && shown_errors.insert(e.chapter_dir).second)
           fmt::print("{}\ncheck: chapter {} does not compile yet; the compiler's messages are above.\n", errors,
                      e.chapter_dir);
         continue;
       }
       const auto result = checker.run(e);
-      fmt::print("{:<5} {:<28} {:>3} {:<5}  {}\n", e.id, result.state, e.solution_lines,
-                 e.solution_lines == 1 ? "line" : "lines", e.title);
+      print_row(e, result.state);
       if (shipped) {
         // As shipped, every exercise has tests and at least one fails; against solutions/, all pass.
         const bool ok = checker.solutions ? result.state == "passing"
