@@ -329,7 +329,7 @@ set(ch10 $<TARGET_FILE:ch10_experiments>)
 set(ch10_out ${scratch}/ch10)
 rl_smoke(ch10_help RC 0 STDOUT_REGEX "plan.*run.*status.*collect" COMMAND ${ch10} --help)
 rl_smoke(ch10_list RC 0 STDOUT_REGEX "figure3 +TD3 and Conservative TD3.*Table 1" COMMAND ${ch10} list)
-rl_smoke(ch10_bad_experiment RC 2 ONE_LINE STDERR_REGEX "unknown experiment 'figure99'; allowed: ablation, figure1, figure3, figure4, remedies"
+rl_smoke(ch10_bad_experiment RC 2 ONE_LINE STDERR_REGEX "unknown experiment 'figure99'; allowed: ablation, figure1, figure3, figure4, remedies, warmup"
          COMMAND ${ch10} plan figure99 --scale smoke)
 rl_smoke(ch10_bad_scale RC 2 ONE_LINE STDERR_REGEX "--scale: huge not in" COMMAND ${ch10} plan figure3 --scale huge)
 rl_smoke(ch10_no_subcommand RC 2 ONE_LINE STDERR_REGEX "subcommand" COMMAND ${ch10})
@@ -362,7 +362,9 @@ set(runs_figure4 2)
 set(runs_ablation 48)
 set(runs_remedies 6)
 set(pngs_remedies remedies.png)
-foreach(experiment figure1 figure3 figure4 ablation remedies)
+set(runs_warmup 4)
+set(pngs_warmup warmup.png)
+foreach(experiment figure1 figure3 figure4 ablation remedies warmup)
   rl_smoke(ch10_${experiment}_smoke RC 0 CLEAN ${ch10_out}/${experiment}
            STDOUT_REGEX "collected ${runs_${experiment}} of ${runs_${experiment}} runs of ${experiment} at scale smoke"
            FOLDER ${ch10_out}/${experiment}/smoke/results FILES results.json final.md table1.md ${pngs_${experiment}}
@@ -370,7 +372,7 @@ foreach(experiment figure1 figure3 figure4 ablation remedies)
   rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "${runs_${experiment}} runs: ${runs_${experiment}} done; [0-9]+ of [0-9]+ environment steps \\(100.0%\\)"
            DEPENDS smoke_ch10_${experiment}_smoke COMMAND ${ch10} status ${experiment} --scale smoke --out ${ch10_out})
 endforeach()
-set_tests_properties(smoke_ch10_figure4_smoke smoke_ch10_remedies_smoke PROPERTIES DEPENDS smoke_ch10_figure3_smoke)
+set_tests_properties(smoke_ch10_figure4_smoke smoke_ch10_remedies_smoke smoke_ch10_warmup_smoke PROPERTIES DEPENDS smoke_ch10_figure3_smoke)
 # export, then collect from the exported files alone: the same tables, curves and results.json.
 add_test(NAME smoke_ch10_export_collect_same
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${ch10_out} smoke figure3 figure4)
