@@ -149,345 +149,412 @@ std::string not_finite_parameter(rl::nn::Mlp& net, const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+// The loop's own counters and running values, all of them in the checkpoint ("loop.*").
+struct LoopState {
+  std::int64_t step = 0, episode = 0, episode_length = 0, checkpoints = 0, resumes = 0, eval_steps = 0;
+  double episode_return = 0, seconds = 0, last_online_mean = 0, last_target_mean = 0, best_online_mean = -1e300;
+  double last_actor_loss = 0;            // the latest actor step's loss (it holds between TD3's delayed steps)
+  bool collecting_with_target = false;   // which actor plays the training episode in progress
+  std::vector<double> ou;                // the Ornstein-Uhlenbeck noise, one entry per action dimension
+
+  void checkpoint(rl::CheckpointState& state) {
+    state.i64("loop.step", step);
+    state.i64("loop.episode", episode);
+    state.i64("loop.episode_length", episode_length);
+    state.i64("loop.checkpoints", checkpoints);
+    state.i64("loop.resumes", resumes);
+    state.i64("loop.eval_steps", eval_steps);
+    state.f64("loop.episode_return", episode_return);
+    state.f64("loop.seconds", seconds);
+    state.f64("loop.last_online_mean", last_online_mean);
+    state.f64("loop.last_target_mean", last_target_mean);
+    state.f64("loop.best_online_mean", best_online_mean);
+    state.f64("loop.last_actor_loss", last_actor_loss);
+    state.boolean("loop.collecting_with_target", collecting_with_target);
+    state.f64s("loop.ou", ou);
+  }
+};
+
+// Independent streams (common/random/rng.hpp): every consumer has its own.
+struct Streams {
+  rl::Rng exploration, replay, env, evaluation;
+  explicit Streams(std::uint64_t seed)
+      : exploration(rl::Rng::stream(seed, "exploration")), replay(rl::Rng::stream(seed, "replay")),
+        env(rl::Rng::stream(seed, "env")), evaluation(rl::Rng::stream(seed, "evaluation")) {}
+  void checkpoint(rl::CheckpointState& state) {
+    state.rng("exploration", exploration);
+    state.rng("replay", replay);
+    state.rng("env", env);
+    state.rng("evaluation", evaluation);
+  }
+};
+
+std::vector<double> symmetric_bounds(const rl::MujocoTask& task) {
+  std::vector<double> max_action;
+  for (int i = 0; i < task.act_dim(); ++i) {
+    const double lo = task.act_low()[static_cast<std::size_t>(i)], hi = task.act_high()[static_cast<std::size_t>(i)];
+    if (lo != -hi) throw std::runtime_error(task.name() + ": the loop needs symmetric action bounds");
+    max_action.push_back(hi);
+  }
+  return max_action;
+}
+
+std::unique_ptr<rl::MujocoTask> make_loop_task(const LoopConfig& cfg) {
+  rl::TaskOptions options;
+  options.contact_forces = cfg.contact_forces;
+  return rl::make_task(cfg.task, options);
+}
+
+// One run of the loop: its task, buffer, streams, tables and state, and one method per step of the
+// pseudocode in train_loop.hpp. train() below is the loop itself.
+class Loop {
+ public:
+  Loop(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
+       const LoopHooks& hooks);
+  Loop(const Loop&) = delete;
+  Loop& operator=(const Loop&) = delete;
+
+  const LoopState& state() const { return s_; }
+  const std::string& diverged() const { return diverged_; }
+  // The budget: environment steps of training, plus evaluation steps with --eval-in-budget.
+  bool budget_left() const { return s_.step + (cfg_.eval_in_budget ? s_.eval_steps : 0) < cfg_.total_timesteps; }
+  bool evaluation_due() const { return s_.step % cfg_.eval_freq == 0; }
+  bool checkpoint_due() const { return s_.step % cfg_.checkpoint_freq == 0 && budget_left(); }
+
+  bool resume();
+  void start_episode();
+  void act();
+  rl::StepResult step();
+  void store(const rl::StepResult& r);
+  void learn(std::int64_t iterations);
+  void end_episode(const rl::StepResult& r);
+  void check_actors();
+  void evaluate();
+  void write_checkpoint();
+  void finish(const std::string& algo);
+
+ private:
+  std::vector<rl::EpisodeResult> evaluate_actor(rl::nn::Mlp& actor, rl::Rng& rng);
+  void save_outputs(const fs::path& dir) const;
+  double elapsed() const { return s_.seconds + std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  const LoopConfig& cfg_;
+  Agent& agent_;
+  const rl::RunFolder& folder_;
+  const rl::RunOptions& run_;
+  const LoopHooks& hooks_;
+  std::unique_ptr<rl::MujocoTask> task_;
+  const int obs_dim_, act_dim_;
+  const std::vector<double> max_action_;
+  rl::BatchEvaluator evaluator_;
+  Streams rng_;
+  rl::ReplayBuffer buffer_;
+  rl::Batch batch_;
+  rl::CsvTable episodes_{{"step", "episode", "actor", "return", "length", "terminated"}};
+  rl::CsvTable evaluations_{{"step", "actor", "episode", "return", "length"}};
+  rl::CsvTable losses_{{"step", "critic_loss", "actor_loss", "q_mean", "gradient_step"}};
+  LoopState s_;
+  rl::CheckpointState checkpoint_;
+  const rl::CheckpointFolder checkpoints_;  // the newest two, each with its manifest
+  const Clock::time_point start_ = Clock::now();
+  // Time inside the updates and inside the evaluations in this process, for the loop's overhead
+  // (summary.json; not checkpointed: wall times are the one thing a resume does not reproduce).
+  double update_seconds_ = 0, eval_seconds_ = 0;
+  // The step in progress: its observation (as the buffer and the networks take it), action, next observation.
+  rl::nn::Matrix obs_column_;
+  std::vector<float> obs_f_, action_, next_obs_f_;
+  std::vector<double> env_action_;
+  std::vector<float> sink_obs_, sink_next_, sink_action_;
+  rl::TransitionSink sink_;  // evaluation steps: counted, and stored with --store-eval
+  std::string diverged_;     // why the run diverged, or empty
+  const std::int64_t poison_at_ = poison_observation_at();
+};
+
+Loop::Loop(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
+           const LoopHooks& hooks)
+    : cfg_(cfg), agent_(agent), folder_(folder), run_(run), hooks_(hooks), task_(make_loop_task(cfg)),
+      obs_dim_(task_->obs_dim()), act_dim_(task_->act_dim()), max_action_(symmetric_bounds(*task_)),
+      evaluator_(*task_, std::max(cfg.eval_episodes, cfg.report_episodes), cfg.eval_threads), rng_(run.seed),
+      buffer_(obs_dim_, act_dim_, replay_capacity(cfg, task_->max_episode_steps())),
+      checkpoints_(folder.file("checkpoints")), obs_column_(obs_dim_, 1),
+      obs_f_(static_cast<std::size_t>(obs_dim_)), action_(static_cast<std::size_t>(act_dim_)),
+      next_obs_f_(static_cast<std::size_t>(obs_dim_)), env_action_(static_cast<std::size_t>(act_dim_)),
+      sink_obs_(static_cast<std::size_t>(obs_dim_)), sink_next_(static_cast<std::size_t>(obs_dim_)),
+      sink_action_(static_cast<std::size_t>(act_dim_)) {
+  if (agent.actor().in() != obs_dim_ || agent.actor().out() != act_dim_)
+    throw std::logic_error("train: the agent's networks do not fit the task");
+  s_.ou.assign(static_cast<std::size_t>(act_dim_), 0.0);
+  // Everything a checkpoint saves, each part registering its own (the order is the file's).
+  agent_.checkpoint(checkpoint_);
+  rng_.checkpoint(checkpoint_);
+  s_.checkpoint(checkpoint_);
+  task_->checkpoint(checkpoint_);
+  buffer_.checkpoint(checkpoint_);
+  if (hooks_.checkpoint) hooks_.checkpoint(checkpoint_);
+  sink_ = [this](const std::vector<double>& o, std::span<const float> a, double r, const std::vector<double>& o2,
+                 bool terminated, bool truncated) {
+    ++s_.eval_steps;
+    if (!cfg_.store_eval) return;
+    for (int i = 0; i < obs_dim_; ++i) {
+      sink_obs_[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
+      sink_next_[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+    }
+    for (std::size_t i = 0; i < a.size(); ++i)  // the buffer holds actions in [-1, 1]
+      sink_action_[i] = static_cast<float>(static_cast<double>(a[i]) / max_action_[i]);
+    buffer_.add(sink_obs_, sink_action_, static_cast<float>(r), sink_next_,
+                terminated || (truncated && cfg_.timeout_terminal), truncated);
+  };
+}
+
+// The latest complete checkpoint, if any (otherwise the run starts over, which gives the same files).
+bool Loop::resume() {
+  if (!folder_.resumed()) return false;
+  bool resumed = false;
+  std::int64_t saved_step = -1;
+  const fs::path latest =
+      checkpoints_.latest_intact(saved_step, [](const std::string& line) { fmt::print(stderr, "{}\n", line); });
+  if (!latest.empty()) {
+    checkpoint_.load(latest / "state.bin");  // the task and the buffer's extent too
+    rl::nn::load_tensors(latest / "replay.bin", buffer_.tensors());
+    episodes_.restore(rl::read_file(latest / "episodes.csv"));
+    evaluations_.restore(rl::read_file(latest / "evaluations.csv"));
+    losses_.restore(rl::read_file(latest / "losses.csv"));
+    if (hooks_.restore_file)
+      for (const auto& entry : fs::directory_iterator(latest)) {
+        const std::string name = entry.path().filename().string();
+        if (name != "state.bin" && name != "replay.bin" && name != "episodes.csv" && name != "evaluations.csv" &&
+            name != "losses.csv" && name != "MANIFEST")
+          hooks_.restore_file(name, rl::read_file(entry.path()));
+      }
+    ++s_.resumes;
+    resumed = true;
+    if (!run_.quiet) fmt::print("resuming {} from its checkpoint at step {}\n", folder_.path().string(), s_.step);
+  }
+  checkpoints_.remove_temporaries();
+  return resumed;
+}
+
+void Loop::start_episode() {
+  task_->reset(rng_.env);
+  std::fill(s_.ou.begin(), s_.ou.end(), 0.0);
+  if (!hooks_.collect_every_step)
+    s_.collecting_with_target = hooks_.collect_with_target ? hooks_.collect_with_target(s_.episode) : false;
+}
+
+// (act): uniform in [-1, 1]^n during the random steps, then the behaviour actor plus exploration noise.
+void Loop::act() {
+  const std::vector<double>& o = task_->observation();
+  for (int i = 0; i < obs_dim_; ++i) obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
+  if (s_.step < cfg_.random_steps) {
+    for (auto& a : action_) a = static_cast<float>(rng_.exploration.uniform(-1.0, 1.0));
+    return;
+  }
+  if (hooks_.collect_every_step && hooks_.collect_with_target) s_.collecting_with_target = hooks_.collect_with_target(s_.step);
+  for (int i = 0; i < obs_dim_; ++i) obs_column_(i, 0) = obs_f_[static_cast<std::size_t>(i)];
+  rl::nn::Mlp& behaviour = s_.collecting_with_target ? agent_.actor_target() : agent_.actor();
+  const rl::nn::MatrixMap pi = behaviour.forward(obs_column_);
+  for (int i = 0; i < act_dim_; ++i) {
+    auto& n = s_.ou[static_cast<std::size_t>(i)];
+    if (cfg_.exploration == "ou") n += -cfg_.ou_theta * n + cfg_.ou_sigma * rng_.exploration.normal();
+    else n = cfg_.exploration_noise * rng_.exploration.normal();
+    action_[static_cast<std::size_t>(i)] = std::clamp(pi(i, 0) + static_cast<float>(n), -1.0f, 1.0f);
+  }
+}
+
+// (step): the task at max_action * a; the next observation, checked with --check-finite.
+rl::StepResult Loop::step() {
+  for (int i = 0; i < act_dim_; ++i)
+    env_action_[static_cast<std::size_t>(i)] = static_cast<double>(action_[static_cast<std::size_t>(i)]) * max_action_[static_cast<std::size_t>(i)];
+  const rl::StepResult r = task_->step(std::span<const double>(env_action_));
+  ++s_.step;
+  ++s_.episode_length;
+  s_.episode_return += r.reward;
+  const std::vector<double>& o2 = task_->observation();
+  for (int i = 0; i < obs_dim_; ++i) next_obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+  if (s_.step == poison_at_) next_obs_f_[0] = std::numeric_limits<float>::quiet_NaN();
+  if (cfg_.check_finite && diverged_.empty())
+    if (const auto i = first_not_finite(next_obs_f_); i >= 0)
+      diverged_ = fmt::format("the observation of {} has {} at entry {} after environment step {}", cfg_.task,
+                              next_obs_f_[static_cast<std::size_t>(i)], i, s_.step);
+  return r;
+}
+
+void Loop::store(const rl::StepResult& r) {
+  // (store): a time-limit end is not terminal, unless --timeout-terminal says so.
+  const bool terminal = r.terminated || (r.truncated && cfg_.timeout_terminal);
+  buffer_.add(obs_f_, action_, static_cast<float>(r.reward), next_obs_f_, terminal, r.truncated);
+}
+
+// (learn): `iterations` gradient steps, each on a fresh minibatch.
+void Loop::learn(std::int64_t iterations) {
+  const AddElapsed timing(update_seconds_);
+  for (std::int64_t k = 0; k < iterations && diverged_.empty(); ++k) {
+    buffer_.sample(cfg_.batch_size, rng_.replay, batch_);
+    const TrainStats stats = agent_.train(batch_);
+    if (cfg_.check_finite && !std::isfinite(stats.critic_loss))
+      diverged_ = fmt::format("the critic loss is {} at gradient step {} (environment step {})", stats.critic_loss,
+                              agent_.iterations(), s_.step);
+    if (stats.actor_updated) s_.last_actor_loss = stats.actor_loss;
+    if (agent_.iterations() % cfg_.log_losses_every == 0)
+      losses_.row(s_.step, stats.critic_loss, s_.last_actor_loss, stats.q_mean, agent_.iterations());
+  }
+}
+
+// The episode's row, its updates with train_schedule = episode, and the next episode.
+void Loop::end_episode(const rl::StepResult& r) {
+  const char* actor = s_.step <= cfg_.random_steps ? "random"
+                      : hooks_.collect_every_step  ? "mixed"
+                      : (s_.collecting_with_target ? "target" : "online");
+  episodes_.row(s_.step, s_.episode, actor, s_.episode_return, s_.episode_length, int(r.terminated));
+  if (cfg_.train_schedule == "episode" && s_.step > cfg_.learning_starts) learn(s_.episode_length);
+  ++s_.episode;
+  s_.episode_return = 0;
+  s_.episode_length = 0;
+  start_episode();
+}
+
+// Both actors' parameters, checked before each evaluation (a NaN there would be evaluated otherwise).
+void Loop::check_actors() {
+  for (auto [net, name] : {std::pair<rl::nn::Mlp*, const char*>{&agent_.actor(), "actor"}, {&agent_.actor_target(), "actor_target"}})
+    if (std::string what = not_finite_parameter(*net, name); !what.empty()) {
+      diverged_ = fmt::format("the parameter {} at environment step {}", what, s_.step);
+      return;
+    }
+}
+
+// Deterministic episodes of one actor on the evaluator's copies, their start states from `rng`.
+std::vector<rl::EpisodeResult> Loop::evaluate_actor(rl::nn::Mlp& actor, rl::Rng& rng) {
+  return evaluator_.run(
+      [&](Eigen::Map<const Eigen::MatrixXf> obs, Eigen::Map<Eigen::MatrixXf> act) {
+        const rl::nn::MatrixMap a = actor.forward(obs);
+        for (Eigen::Index j = 0; j < act.cols(); ++j)
+          for (Eigen::Index i = 0; i < act.rows(); ++i)
+            act(i, j) = static_cast<float>(static_cast<double>(a(i, j)) * max_action_[static_cast<std::size_t>(i)]);
+      },
+      rng, (cfg_.store_eval || cfg_.eval_in_budget) ? &sink_ : nullptr);
+}
+
+// (evaluate): the online actor, then the target actor; the means; then chapter 09's hook.
+void Loop::evaluate() {
+  const AddElapsed timing(eval_seconds_);
+  auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
+    std::vector<double> returns;
+    for (const auto& e : r) returns.push_back(e.ret);
+    return rl::stats::summarize(returns).mean;
+  };
+  rl::Rng paired_rng = rng_.evaluation;  // the start states of the online episodes, for --paired-evaluation
+  const auto online = evaluate_actor(agent_.actor(), rng_.evaluation);
+  for (std::size_t i = 0; i < online.size(); ++i)
+    evaluations_.row(s_.step, "online", i, online[i].ret, online[i].length);
+  std::vector<rl::EpisodeResult> target;
+  if (cfg_.eval_target) {
+    target = evaluate_actor(agent_.actor_target(), cfg_.paired_evaluation ? paired_rng : rng_.evaluation);
+    for (std::size_t i = 0; i < target.size(); ++i)
+      evaluations_.row(s_.step, "target", i, target[i].ret, target[i].length);
+  }
+  s_.last_online_mean = mean_of(online);  // the reported means: every episode
+  s_.last_target_mean = mean_of(target);
+  s_.best_online_mean = std::max(s_.best_online_mean, s_.last_online_mean);
+  if (!hooks_.after_evaluation) return;
+  if (online.size() == static_cast<std::size_t>(cfg_.eval_episodes)) return hooks_.after_evaluation(s_.step, online, target);
+  auto first = [&](const std::vector<rl::EpisodeResult>& r) {  // the test's sample: the first eval_episodes
+    return std::vector<rl::EpisodeResult>(r.begin(), r.begin() + std::min<std::ptrdiff_t>(cfg_.eval_episodes, std::ssize(r)));
+  };
+  hooks_.after_evaluation(s_.step, first(online), first(target));
+}
+
+void Loop::save_outputs(const fs::path& dir) const {
+  rl::write_file_atomic(dir / "episodes.csv", episodes_.str());
+  rl::write_file_atomic(dir / "evaluations.csv", evaluations_.str());
+  rl::write_file_atomic(dir / "losses.csv", losses_.str());
+  if (hooks_.files)
+    for (const auto& [name, text] : hooks_.files()) rl::write_file_atomic(dir / name, text);
+}
+
+// (checkpoint): everything needed to continue bit for bit, then the outputs so far.
+void Loop::write_checkpoint() {
+  ++s_.checkpoints;
+  const double saved_seconds = s_.seconds;
+  s_.seconds = elapsed();
+  checkpoints_.write(s_.step, [&](const fs::path& tmp) {
+    checkpoint_.save(tmp / "state.bin");
+    static int written_here = 0;
+    if (++written_here == crash_in_checkpoint()) std::raise(SIGKILL);  // a kill in the middle of a checkpoint
+    if (term_in_checkpoint() > 0 && written_here >= term_in_checkpoint()) std::raise(SIGTERM);
+    rl::nn::save_tensors(tmp / "replay.bin", buffer_.tensors());
+    save_outputs(tmp);
+  });
+  s_.seconds = saved_seconds;
+  save_outputs(folder_.path());  // the results so far, for plots of a run in progress
+}
+
+// The outputs, summary.json (last: it marks the run complete) and the final actors.
+void Loop::finish(const std::string& algo) {
+  if (term_in_final_write()) std::raise(SIGTERM);  // the run is done: a stop now changes nothing
+  save_outputs(folder_.path());
+  nlohmann::json summary;
+  summary["algorithm"] = algo;
+  summary["task"] = cfg_.task;
+  summary["environment_steps"] = s_.step;
+  summary["gradient_steps"] = agent_.iterations();
+  summary["evaluation_steps"] = s_.eval_steps;
+  summary["episodes"] = s_.episode;
+  summary["final_eval_online"] = s_.last_online_mean;
+  summary["final_eval_target"] = s_.last_target_mean;
+  summary["best_eval_online"] = s_.best_online_mean;
+  summary["wall_seconds"] = elapsed();
+  summary["steps_per_second"] = static_cast<double>(s_.step) / elapsed();
+  summary["resumed"] = s_.resumes;
+  // This process only (a resumed run counts from its resume): the share of wall time in updates.
+  summary["update_seconds"] = update_seconds_;
+  summary["evaluation_seconds"] = eval_seconds_;
+  if (!diverged_.empty()) summary["diverged"] = diverged_;  // a result, not a fault: the run is complete
+  if (hooks_.summary) hooks_.summary(summary);
+  if (diverged_.empty()) {  // the final policies, to watch or evaluate again (nn/serialize.hpp's format)
+    rl::nn::save_tensors(folder_.file("actor.bin"), rl::nn::network_tensors(agent_.actor(), "actor."));
+    rl::nn::save_tensors(folder_.file("actor_target.bin"), rl::nn::network_tensors(agent_.actor_target(), "actor_target."));
+  }
+  folder_.save("summary.json", summary);
+  // A finished run needs no checkpoint; a diverged one keeps its last good ones.
+  if (diverged_.empty()) fs::remove_all(folder_.file("checkpoints"));
+}
+
+}  // namespace
+
 void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
            const std::string& algo, const LoopHooks& hooks) {
   check_loop_config(cfg);
-  rl::TaskOptions task_options;
-  task_options.contact_forces = cfg.contact_forces;
-  auto task = rl::make_task(cfg.task, task_options);
-  const int obs_dim = task->obs_dim(), act_dim = task->act_dim();
-  std::vector<double> max_action(static_cast<std::size_t>(act_dim));
-  for (int i = 0; i < act_dim; ++i) {
-    const double lo = task->act_low()[static_cast<std::size_t>(i)], hi = task->act_high()[static_cast<std::size_t>(i)];
-    if (lo != -hi) throw std::runtime_error(cfg.task + ": the loop needs symmetric action bounds");
-    max_action[static_cast<std::size_t>(i)] = hi;
+  Loop loop(cfg, agent, folder, run, hooks);
+  if (!loop.resume()) {
+    loop.evaluate();  // step 0: the untrained actor, as the TD3 curves start
+    loop.start_episode();
   }
-  if (agent.actor().in() != obs_dim || agent.actor().out() != act_dim)
-    throw std::logic_error("train: the agent's networks do not fit the task");
-  rl::BatchEvaluator evaluator(*task, std::max(cfg.eval_episodes, cfg.report_episodes), cfg.eval_threads);
-
-  // Independent streams (common/random/rng.hpp): every consumer has its own.
-  rl::Rng explore_rng = rl::Rng::stream(run.seed, "exploration");
-  rl::Rng replay_rng = rl::Rng::stream(run.seed, "replay");
-  rl::Rng env_rng = rl::Rng::stream(run.seed, "env");
-  rl::Rng eval_rng = rl::Rng::stream(run.seed, "evaluation");
-  rl::ReplayBuffer buffer(obs_dim, act_dim, replay_capacity(cfg, task->max_episode_steps()));
-  rl::Batch batch;
-
-  rl::CsvTable episodes({"step", "episode", "actor", "return", "length", "terminated"});
-  rl::CsvTable evaluations({"step", "actor", "episode", "return", "length"});
-  rl::CsvTable losses({"step", "critic_loss", "actor_loss", "q_mean", "gradient_step"});
-
-  // The loop's own state, all of it in the checkpoint.
-  std::int64_t step = 0, episode = 0, episode_length = 0, checkpoints_written = 0, resumes = 0, eval_steps = 0;
-  double episode_return = 0, seconds_before = 0, last_online_mean = 0, last_target_mean = 0, best_online_mean = -1e300;
-  bool collecting_with_target = false;
-  ch06::TrainStats last_stats;
-  double last_actor_loss = 0;
-  std::vector<double> ou(static_cast<std::size_t>(act_dim), 0.0);
-  rl::TaskState task_state = task->state();  // sizes for the checkpoint
-
-  rl::CheckpointState state;
-  agent.checkpoint(state);
-  state.rng("exploration", explore_rng);
-  state.rng("replay", replay_rng);
-  state.rng("env", env_rng);
-  state.rng("evaluation", eval_rng);
-  state.i64("loop.step", step);
-  state.i64("loop.episode", episode);
-  state.i64("loop.episode_length", episode_length);
-  state.i64("loop.checkpoints", checkpoints_written);
-  state.i64("loop.resumes", resumes);
-  state.i64("loop.eval_steps", eval_steps);
-  state.f64("loop.episode_return", episode_return);
-  state.f64("loop.seconds", seconds_before);
-  state.f64("loop.last_online_mean", last_online_mean);
-  state.f64("loop.last_target_mean", last_target_mean);
-  state.f64("loop.best_online_mean", best_online_mean);
-  state.f64("loop.last_actor_loss", last_actor_loss);
-  state.boolean("loop.collecting_with_target", collecting_with_target);
-  state.f64s("loop.ou", ou);
-  std::int64_t task_steps = 0, buffer_size = 0, buffer_next = 0;
-  bool task_done = true;
-  state.i64("task.steps", task_steps);
-  state.boolean("task.done", task_done);
-  state.f64("task.time", task_state.time);
-  state.f64s("task.qpos", task_state.qpos);
-  state.f64s("task.qvel", task_state.qvel);
-  state.f64s("task.act", task_state.act);
-  state.f64s("task.ctrl", task_state.ctrl);
-  state.f64s("task.qacc_warmstart", task_state.qacc_warmstart);
-  state.f64("task.x_before", task_state.x_before);
-  task_state.obs.assign(static_cast<std::size_t>(obs_dim), 0.0);
-  state.f64s("task.obs", task_state.obs);
-  state.i64("replay.size", buffer_size);
-  state.i64("replay.next", buffer_next);
-  if (hooks.checkpoint) hooks.checkpoint(state);
-
-  const fs::path checkpoint_dir = folder.file("checkpoints");
-  const rl::CheckpointFolder checkpoints(checkpoint_dir);  // the newest two, each with its manifest
-  auto save_outputs = [&](const fs::path& dir) {
-    rl::write_file_atomic(dir / "episodes.csv", episodes.str());
-    rl::write_file_atomic(dir / "evaluations.csv", evaluations.str());
-    rl::write_file_atomic(dir / "losses.csv", losses.str());
-    if (hooks.files)
-      for (const auto& [name, text] : hooks.files()) rl::write_file_atomic(dir / name, text);
-  };
-
-  const auto start = Clock::now();
-  // Time inside the updates and inside the evaluations in this process, for the loop's overhead
-  // (summary.json; not checkpointed: wall times are the one thing a resume does not reproduce).
-  double update_seconds = 0, eval_seconds = 0;
-  auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - start).count(); };
-
-  auto write_checkpoint = [&] {
-    ++checkpoints_written;
-    // Copy into the registered vectors in place: the checkpoint holds pointers to their storage.
-    const rl::TaskState ts = task->state();
-    std::copy(ts.qpos.begin(), ts.qpos.end(), task_state.qpos.begin());
-    std::copy(ts.qvel.begin(), ts.qvel.end(), task_state.qvel.begin());
-    std::copy(ts.act.begin(), ts.act.end(), task_state.act.begin());
-    std::copy(ts.ctrl.begin(), ts.ctrl.end(), task_state.ctrl.begin());
-    std::copy(ts.qacc_warmstart.begin(), ts.qacc_warmstart.end(), task_state.qacc_warmstart.begin());
-    std::copy(ts.obs.begin(), ts.obs.end(), task_state.obs.begin());
-    task_state.time = ts.time;
-    task_state.x_before = ts.x_before;
-    task_steps = ts.steps;
-    task_done = ts.done;
-    buffer_size = buffer.size();
-    buffer_next = buffer.next_index();
-    const double saved_seconds = seconds_before;
-    seconds_before = elapsed();
-    checkpoints.write(step, [&](const fs::path& tmp) {
-      state.save(tmp / "state.bin");
-      static int written_here = 0;
-      if (++written_here == crash_in_checkpoint()) std::raise(SIGKILL);  // a kill in the middle of a checkpoint
-      if (term_in_checkpoint() > 0 && written_here >= term_in_checkpoint()) std::raise(SIGTERM);
-      rl::nn::save_tensors(tmp / "replay.bin", buffer.tensors());
-      save_outputs(tmp);
-    });
-    seconds_before = saved_seconds;
-    save_outputs(folder.path());  // the results so far, for plots of a run in progress
-  };
-
-  // Resume: the latest complete checkpoint, if any (otherwise the run starts over, which gives
-  // the same files).
-  bool resumed = false;
-  if (folder.resumed()) {
-    std::int64_t saved_step = -1;
-    const fs::path latest = checkpoints.latest_intact(saved_step, [](const std::string& line) { fmt::print(stderr, "{}\n", line); });
-    if (!latest.empty()) {
-      state.load(latest / "state.bin");
-      buffer.restore_extent(buffer_size, buffer_next);
-      rl::nn::load_tensors(latest / "replay.bin", buffer.tensors());
-      episodes.restore(rl::read_file(latest / "episodes.csv"));
-      evaluations.restore(rl::read_file(latest / "evaluations.csv"));
-      losses.restore(rl::read_file(latest / "losses.csv"));
-      if (hooks.restore_file)
-        for (const auto& entry : fs::directory_iterator(latest)) {
-          const std::string name = entry.path().filename().string();
-          if (name != "state.bin" && name != "replay.bin" && name != "episodes.csv" && name != "evaluations.csv" &&
-              name != "losses.csv" && name != "MANIFEST")
-            hooks.restore_file(name, rl::read_file(entry.path()));
-        }
-      task_state.steps = static_cast<int>(task_steps);
-      task_state.done = task_done;
-      task->set_state(task_state);
-      ++resumes;
-      resumed = true;
-      if (!run.quiet) fmt::print("resuming {} from its checkpoint at step {}\n", folder.path().string(), step);
-    }
-    checkpoints.remove_temporaries();
-  }
-
-  // Deterministic evaluation of one actor: eval_episodes episodes on the evaluator's copies.
-  std::vector<float> sink_obs(static_cast<std::size_t>(obs_dim)), sink_next(static_cast<std::size_t>(obs_dim)),
-      sink_action(static_cast<std::size_t>(act_dim));
-  const rl::TransitionSink sink = [&](const std::vector<double>& o, std::span<const float> a, double r,
-                                      const std::vector<double>& o2, bool terminated, bool truncated) {
-    ++eval_steps;
-    if (!cfg.store_eval) return;
-    for (int i = 0; i < obs_dim; ++i) {
-      sink_obs[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
-      sink_next[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
-    }
-    for (std::size_t i = 0; i < a.size(); ++i)  // the buffer holds actions in [-1, 1]
-      sink_action[i] = static_cast<float>(static_cast<double>(a[i]) / max_action[i]);
-    buffer.add(sink_obs, sink_action, static_cast<float>(r), sink_next, terminated || (truncated && cfg.timeout_terminal), truncated);
-  };
-  auto evaluate_actor_with = [&](rl::nn::Mlp& actor, rl::Rng& rng) {
-    return evaluator.run(
-        [&](Eigen::Map<const Eigen::MatrixXf> obs, Eigen::Map<Eigen::MatrixXf> act) {
-          const rl::nn::MatrixMap a = actor.forward(obs);
-          for (Eigen::Index j = 0; j < act.cols(); ++j)
-            for (Eigen::Index i = 0; i < act.rows(); ++i)
-              act(i, j) = static_cast<float>(static_cast<double>(a(i, j)) * max_action[static_cast<std::size_t>(i)]);
-        },
-        rng, (cfg.store_eval || cfg.eval_in_budget) ? &sink : nullptr);
-  };
-  auto evaluate_actor = [&](rl::nn::Mlp& actor) { return evaluate_actor_with(actor, eval_rng); };
-  auto evaluate = [&] {
-    const AddElapsed timing(eval_seconds);
-    auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
-      std::vector<double> returns;
-      for (const auto& e : r) returns.push_back(e.ret);
-      return rl::stats::summarize(returns).mean;
-    };
-    rl::Rng paired_rng = eval_rng;  // the start states of the online episodes, for --paired-evaluation
-    const auto online = evaluate_actor(agent.actor());
-    for (std::size_t i = 0; i < online.size(); ++i)
-      evaluations.row(step, "online", i, online[i].ret, online[i].length);
-    std::vector<rl::EpisodeResult> target;
-    if (cfg.eval_target) {
-      target = cfg.paired_evaluation ? evaluate_actor_with(agent.actor_target(), paired_rng) : evaluate_actor(agent.actor_target());
-      for (std::size_t i = 0; i < target.size(); ++i)
-        evaluations.row(step, "target", i, target[i].ret, target[i].length);
-    }
-    last_online_mean = mean_of(online);  // the reported means: every episode
-    last_target_mean = mean_of(target);
-    best_online_mean = std::max(best_online_mean, last_online_mean);
-    if (!hooks.after_evaluation) return;
-    if (online.size() == static_cast<std::size_t>(cfg.eval_episodes)) return hooks.after_evaluation(step, online, target);
-    auto first = [&](const std::vector<rl::EpisodeResult>& r) {  // the test's sample: the first eval_episodes
-      return std::vector<rl::EpisodeResult>(r.begin(), r.begin() + std::min<std::ptrdiff_t>(cfg.eval_episodes, std::ssize(r)));
-    };
-    hooks.after_evaluation(step, first(online), first(target));
-  };
-
-  auto start_episode = [&] {
-    task->reset(env_rng);
-    std::fill(ou.begin(), ou.end(), 0.0);
-    if (!hooks.collect_every_step) collecting_with_target = hooks.collect_with_target ? hooks.collect_with_target(episode) : false;
-  };
-
-  if (!resumed) {
-    evaluate();  // step 0: the untrained actor, as the TD3 curves start
-    start_episode();
-  }
-
-  rl::nn::Matrix obs_column(obs_dim, 1);
-  std::vector<float> action(static_cast<std::size_t>(act_dim)), obs_f(static_cast<std::size_t>(obs_dim)),
-      next_obs_f(static_cast<std::size_t>(obs_dim));
-  std::vector<double> env_action(static_cast<std::size_t>(act_dim));
-  std::string diverged;  // why the run diverged, or empty
-  const std::int64_t poison_at = poison_observation_at();
-  // Both actors' parameters, checked before each evaluation (a NaN there would be evaluated otherwise).
-  auto check_actors = [&]() -> std::string {
-    for (auto [net, name] : {std::pair<rl::nn::Mlp*, const char*>{&agent.actor(), "actor"}, {&agent.actor_target(), "actor_target"}})
-      if (std::string what = not_finite_parameter(*net, name); !what.empty())
-        return fmt::format("the parameter {} at environment step {}", what, step);
-    return "";
-  };
-  auto learn = [&](std::int64_t iterations) {
-    const AddElapsed timing(update_seconds);
-    for (std::int64_t k = 0; k < iterations && diverged.empty(); ++k) {
-      buffer.sample(cfg.batch_size, replay_rng, batch);
-      last_stats = agent.train(batch);
-      if (cfg.check_finite && !std::isfinite(last_stats.critic_loss))
-        diverged = fmt::format("the critic loss is {} at gradient step {} (environment step {})", last_stats.critic_loss,
-                               agent.iterations(), step);
-      if (last_stats.actor_updated) last_actor_loss = last_stats.actor_loss;
-      if (agent.iterations() % cfg.log_losses_every == 0)
-        losses.row(step, last_stats.critic_loss, last_actor_loss, last_stats.q_mean, agent.iterations());
-    }
-  };
-
   rl::Progress progress(algo + " " + cfg.task, static_cast<std::uint64_t>(cfg.total_timesteps), !run.quiet);
   const rl::StopSignals stop;  // SIGTERM, SIGINT: checkpoint and exit 5
-  // The budget: environment steps of training, plus evaluation steps with --eval-in-budget.
-  auto budget_used = [&] { return step + (cfg.eval_in_budget ? eval_steps : 0); };
-  while (budget_used() < cfg.total_timesteps) {
-    // (act)
-    const std::vector<double>& o = task->observation();
-    for (int i = 0; i < obs_dim; ++i) obs_f[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
-    if (step < cfg.random_steps) {
-      for (auto& a : action) a = static_cast<float>(explore_rng.uniform(-1.0, 1.0));
-    } else {
-      if (hooks.collect_every_step && hooks.collect_with_target) collecting_with_target = hooks.collect_with_target(step);
-      for (int i = 0; i < obs_dim; ++i) obs_column(i, 0) = obs_f[static_cast<std::size_t>(i)];
-      rl::nn::Mlp& behaviour = collecting_with_target ? agent.actor_target() : agent.actor();
-      const rl::nn::MatrixMap pi = behaviour.forward(obs_column);
-      for (int i = 0; i < act_dim; ++i) {
-        auto& n = ou[static_cast<std::size_t>(i)];
-        if (cfg.exploration == "ou") n += -cfg.ou_theta * n + cfg.ou_sigma * explore_rng.normal();
-        else n = cfg.exploration_noise * explore_rng.normal();
-        action[static_cast<std::size_t>(i)] = std::clamp(pi(i, 0) + static_cast<float>(n), -1.0f, 1.0f);
-      }
-    }
-    // (step)
-    for (int i = 0; i < act_dim; ++i)
-      env_action[static_cast<std::size_t>(i)] = static_cast<double>(action[static_cast<std::size_t>(i)]) * max_action[static_cast<std::size_t>(i)];
-    const rl::StepResult r = task->step(std::span<const double>(env_action));
-    ++step;
-    ++episode_length;
-    episode_return += r.reward;
-    const std::vector<double>& o2 = task->observation();
-    for (int i = 0; i < obs_dim; ++i) next_obs_f[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
-    if (step == poison_at) next_obs_f[0] = std::numeric_limits<float>::quiet_NaN();
-    if (cfg.check_finite && diverged.empty())
-      if (const auto i = first_not_finite(next_obs_f); i >= 0)
-        diverged = fmt::format("the observation of {} has {} at entry {} after environment step {}", cfg.task,
-                               next_obs_f[static_cast<std::size_t>(i)], i, step);
-    // (store): a time-limit end is not terminal, unless --timeout-terminal says so.
-    const bool terminal = r.terminated || (r.truncated && cfg.timeout_terminal);
-    buffer.add(obs_f, action, static_cast<float>(r.reward), next_obs_f, terminal, r.truncated);
-    // (learn)
-    if (cfg.train_schedule == "step" && step > cfg.learning_starts) learn(1);
-    if (r.terminated || r.truncated) {
-      const char* actor = step <= cfg.random_steps ? "random"
-                          : hooks.collect_every_step ? "mixed"
-                          : (collecting_with_target ? "target" : "online");
-      episodes.row(step, episode, actor, episode_return, episode_length, int(r.terminated));
-      if (cfg.train_schedule == "episode" && step > cfg.learning_starts) learn(episode_length);
-      ++episode;
-      episode_return = 0;
-      episode_length = 0;
-      start_episode();
-    }
-    // (evaluate)
-    if (step % cfg.eval_freq == 0 && cfg.check_finite && diverged.empty()) diverged = check_actors();
-    if (step % cfg.eval_freq == 0 && diverged.empty()) evaluate();  // a diverged actor is not evaluated
-    progress.update(static_cast<std::uint64_t>(step), last_online_mean);
-    if (!diverged.empty()) break;  // the checkpoints before it are kept; none is written after it
-    // (checkpoint)
-    if (step % cfg.checkpoint_freq == 0 && budget_used() < cfg.total_timesteps) write_checkpoint();
-    if (stop.requested() && budget_used() < cfg.total_timesteps) {
-      write_checkpoint();
+  while (loop.budget_left()) {
+    loop.act();                                                                            // (act)
+    const rl::StepResult r = loop.step();                                                  // (step)
+    loop.store(r);                                                                         // (store)
+    if (cfg.train_schedule == "step" && loop.state().step > cfg.learning_starts) loop.learn(1);  // (learn)
+    if (r.terminated || r.truncated) loop.end_episode(r);  // with train_schedule = episode, its updates
+    if (loop.evaluation_due() && cfg.check_finite && loop.diverged().empty()) loop.check_actors();  // (evaluate)
+    if (loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // a diverged actor is not evaluated
+    progress.update(static_cast<std::uint64_t>(loop.state().step), loop.state().last_online_mean);
+    if (!loop.diverged().empty()) break;  // the checkpoints before it are kept; none is written after it
+    if (loop.checkpoint_due()) loop.write_checkpoint();                                    // (checkpoint)
+    if (stop.requested() && loop.budget_left()) {
+      loop.write_checkpoint();
       progress.finish();
-      throw rl::Stopped(fmt::format("{} at step {}; checkpoint written; continue with --out {} --resume", stop.name(), step,
-                                    folder.path().string()));
+      throw rl::Stopped(fmt::format("{} at step {}; checkpoint written; continue with --out {} --resume", stop.name(),
+                                    loop.state().step, folder.path().string()));
     }
   }
-  if (step % cfg.eval_freq != 0 && diverged.empty()) evaluate();  // the final actors, if the last step was not an evaluation
+  if (!loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // the final actors, if not just evaluated
   progress.finish();
-
-  if (term_in_final_write()) std::raise(SIGTERM);  // the run is done: a stop now changes nothing
-  save_outputs(folder.path());
-  nlohmann::json summary;
-  summary["algorithm"] = algo;
-  summary["task"] = cfg.task;
-  summary["environment_steps"] = step;
-  summary["gradient_steps"] = agent.iterations();
-  summary["evaluation_steps"] = eval_steps;
-  summary["episodes"] = episode;
-  summary["final_eval_online"] = last_online_mean;
-  summary["final_eval_target"] = last_target_mean;
-  summary["best_eval_online"] = best_online_mean;
-  summary["wall_seconds"] = elapsed();
-  summary["steps_per_second"] = static_cast<double>(step) / elapsed();
-  summary["resumed"] = resumes;
-  // This process only (a resumed run counts from its resume): the share of wall time in updates.
-  summary["update_seconds"] = update_seconds;
-  summary["evaluation_seconds"] = eval_seconds;
-  if (!diverged.empty()) summary["diverged"] = diverged;  // a result, not a fault: the run is complete
-  if (hooks.summary) hooks.summary(summary);
-  if (diverged.empty()) {  // the final policies, to watch or evaluate again (nn/serialize.hpp's format)
-    rl::nn::save_tensors(folder.file("actor.bin"), rl::nn::network_tensors(agent.actor(), "actor."));
-    rl::nn::save_tensors(folder.file("actor_target.bin"), rl::nn::network_tensors(agent.actor_target(), "actor_target."));
-  }
-  folder.save("summary.json", summary);  // last: it marks the run complete
-  if (diverged.empty()) fs::remove_all(checkpoint_dir);  // a finished run needs no checkpoint; a diverged one keeps its last good ones
-  if (!diverged.empty()) throw rl::Diverged(diverged);
+  loop.finish(algo);
+  if (!loop.diverged().empty()) throw rl::Diverged(loop.diverged());
 }
 
 }  // namespace ch06

@@ -13,6 +13,7 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,13 +59,29 @@ class CheckpointState {
   void adam(nn::Adam& adam, const std::string& prefix) {
     for (auto& t : nn::optimizer_tensors(adam, prefix)) tensors_.push_back(std::move(t));
   }
+  // For an object whose state save() cannot point at (a simulator, a ring's extent): it registers
+  // copies, which `hold` keeps alive; `before_save` fills them from the object at the start of each
+  // save(), and `after_load` puts them back into it at the end of each load(), once every value is in.
+  template <class T>
+  T& hold(T value) {
+    auto p = std::make_shared<T>(std::move(value));
+    T& ref = *p;
+    held_.push_back(std::move(p));
+    return ref;
+  }
+  void on_save_and_load(std::function<void()> before_save, std::function<void()> after_load) {
+    before_save_.push_back(std::move(before_save));
+    after_load_.push_back(std::move(after_load));
+  }
   void save(const std::filesystem::path& path) {
+    for (auto& f : before_save_) f();
     for (auto& f : pre_) f();
     nn::save_tensors(path, tensors_);
   }
   void load(const std::filesystem::path& path) {
     nn::load_tensors(path, tensors_);
     for (auto& f : post_) f();
+    for (auto& f : after_load_) f();
   }
 
  private:
@@ -76,7 +93,8 @@ class CheckpointState {
   }
   std::vector<nn::NamedTensor> tensors_;
   std::deque<std::vector<std::int64_t>> staging_;  // stable addresses
-  std::vector<std::function<void()>> pre_, post_;
+  std::vector<std::function<void()>> pre_, post_, before_save_, after_load_;
+  std::vector<std::shared_ptr<void>> held_;
 };
 
 }  // namespace rl

@@ -3,9 +3,12 @@
 
 #include <stdexcept>
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include <fmt/format.h>
+
+#include "io/checkpoint_state.hpp"
 
 namespace rl {
 
@@ -83,6 +86,14 @@ void ReplayBuffer::restore_extent(std::int64_t size, std::int64_t next) {
                                          next, capacity_));
   size_ = size;
   next_ = next;
+}
+
+void ReplayBuffer::checkpoint(CheckpointState& checkpoint) {
+  auto& extent = checkpoint.hold(std::array<std::int64_t, 2>{});  // size, next
+  checkpoint.i64("replay.size", extent[0]);
+  checkpoint.i64("replay.next", extent[1]);
+  checkpoint.on_save_and_load([this, &extent] { extent = {size_, next_}; },
+                              [this, &extent] { restore_extent(extent[0], extent[1]); });
 }
 
 }  // namespace rl

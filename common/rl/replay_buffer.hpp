@@ -17,6 +17,8 @@
 
 namespace rl {
 
+class CheckpointState;
+
 // A sampled minibatch, one transition per column. Sized by sample(); reused without allocation.
 struct Batch {
   nn::Matrix obs;         // (obs_dim x B)
@@ -57,6 +59,9 @@ class ReplayBuffer {
   // after restore_extent has set the size the saved file holds).
   std::vector<nn::NamedTensor> tensors();
   void restore_extent(std::int64_t size, std::int64_t next);
+  // Registers the ring's extent ("replay.size", "replay.next") for the loop's checkpoints; the
+  // transitions themselves go to their own file (tensors()), loaded after the extent is restored.
+  void checkpoint(CheckpointState& checkpoint);
   int act_dim() const { return act_dim_; }
 
  private:

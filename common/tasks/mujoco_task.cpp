@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/error.hpp"
+#include "io/checkpoint_state.hpp"
 
 namespace rl {
 namespace {
@@ -209,6 +210,40 @@ void MujocoTask::set_state(const TaskState& s) {
   done_ = s.done;
   x_before_ = s.x_before;
   obs_ = s.obs;
+}
+
+void MujocoTask::checkpoint(CheckpointState& checkpoint) {
+  struct Staged {
+    TaskState s;
+    std::int64_t steps = 0;
+  };
+  Staged& st = checkpoint.hold(Staged{state(), 0});  // sized now: the checkpoint points at the vectors
+  st.s.obs.assign(static_cast<std::size_t>(obs_dim_), 0.0);
+  checkpoint.i64("task.steps", st.steps);
+  checkpoint.boolean("task.done", st.s.done);
+  checkpoint.f64("task.time", st.s.time);
+  checkpoint.f64s("task.qpos", st.s.qpos);
+  checkpoint.f64s("task.qvel", st.s.qvel);
+  checkpoint.f64s("task.act", st.s.act);
+  checkpoint.f64s("task.ctrl", st.s.ctrl);
+  checkpoint.f64s("task.qacc_warmstart", st.s.qacc_warmstart);
+  checkpoint.f64("task.x_before", st.s.x_before);
+  checkpoint.f64s("task.obs", st.s.obs);
+  checkpoint.on_save_and_load(
+      [this, &st] {  // copy in place: the checkpoint holds pointers into the vectors
+        const TaskState now = state();
+        for (auto [from, to] : {std::pair{&now.qpos, &st.s.qpos}, {&now.qvel, &st.s.qvel}, {&now.act, &st.s.act},
+                                {&now.ctrl, &st.s.ctrl}, {&now.qacc_warmstart, &st.s.qacc_warmstart}, {&now.obs, &st.s.obs}})
+          std::copy(from->begin(), from->end(), to->begin());
+        st.s.time = now.time;
+        st.s.x_before = now.x_before;
+        st.s.done = now.done;
+        st.steps = now.steps;
+      },
+      [this, &st] {
+        st.s.steps = static_cast<int>(st.steps);
+        set_state(st.s);
+      });
 }
 
 void MujocoTask::add_reset_noise(Rng& rng) {

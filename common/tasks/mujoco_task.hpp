@@ -35,6 +35,8 @@ struct mjData_;
 
 namespace rl {
 
+class CheckpointState;
+
 // The terms of one step's reward, for logging. reward = forward + healthy + distance + velocity
 // + control + contact, where the costs (control, contact, distance, velocity) are <= 0.
 struct RewardTerms {
@@ -109,6 +111,9 @@ class MujocoTask {
 
   TaskState state() const;
   void set_state(const TaskState& state);  // throws std::invalid_argument on wrong sizes
+  // Registers the episode in progress (state()) under "task.*" for the loop's checkpoints: taken at
+  // each save, put back with set_state at the end of each load. The task must outlive `checkpoint`.
+  void checkpoint(CheckpointState& checkpoint);
   // For tests and chapter 05: put the simulator at (qpos, qvel) now, as reset does after its noise.
   void set_qpos_qvel(std::span<const double> qpos, std::span<const double> qvel);
 
