@@ -23,18 +23,19 @@ foreach(kind solutions exercises)
   # The task models are read from the source tree (or from $RL_TASK_MODELS).
   target_compile_definitions(${kind}_05_mujoco_tasks PRIVATE RL_TASK_MODEL_DIR="${CMAKE_SOURCE_DIR}/common/tasks")
 endforeach()
-# DDPG: the critic target and the actor update are exercises; the critic, the agent and the
-# training loop (shared by chapters 07 and 09) are in chapters/06_ddpg/.
+# DDPG: the critic target, the actor update and the composed gradient step (Agent::train) are exercises;
+# the critic, the agent's parts and the training loop (shared by chapters 07 and 09) are in chapters/06_ddpg/.
 rl_exercise_library(06_ddpg SOURCES ddpg.cpp
-  COMMON chapters/06_ddpg/critic.cpp chapters/06_ddpg/ddpg_agent.cpp chapters/06_ddpg/train_loop.cpp
+  COMMON chapters/06_ddpg/agent.cpp chapters/06_ddpg/critic.cpp chapters/06_ddpg/ddpg_agent.cpp chapters/06_ddpg/train_loop.cpp
   LINK solutions_03_neural_networks solutions_05_mujoco_tasks)
 rl_exercise_library(07_td3 SOURCES td3.cpp COMMON chapters/07_td3/td3_agent.cpp LINK solutions_06_ddpg)
 # The random walk of Proposition 1: the closed form, the transition matrix and power iteration are the exercises.
 rl_exercise_library(08_random_walk SOURCES closed_form.cpp chain.cpp COMMON chapters/08_random_walk/random_walk.cpp)
 # Conservative TD3: Welch's test (9.1), the conservative update (9.2) and the paired test (9.3) are exercises; the other
-# swap criteria (common/stats) and the rule's hooks (chapters/09_conservative_td3) are not.
+# swap criteria (common/stats), the rule's hooks and its gradient step (chapters/09_conservative_td3) are not.
 rl_exercise_library(09_conservative_td3 SOURCES welch.cpp conservative_step.cpp paired.cpp
   COMMON common/stats/swap_test.cpp chapters/09_conservative_td3/conservative.cpp
+         chapters/09_conservative_td3/conservative_update.cpp
   LINK solutions_07_td3 Boost::headers)
 # Chapter 10's statistics (common/stats/robust.hpp): the interquartile mean (10.1) and the
 # stratified bootstrap (10.2) are exercises; the experiments engine is in chapters/10_experiments/.

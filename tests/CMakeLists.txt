@@ -54,6 +54,11 @@ add_executable(test_swap_criteria unit/test_swap_criteria.cpp)
 target_link_libraries(test_swap_criteria PRIVATE rl_doctest_main solutions_09_conservative_td3)
 add_test(NAME unit_swap_criteria COMMAND test_swap_criteria)
 set_tests_properties(unit_swap_criteria PROPERTIES LABELS "unit")
+# Chapter 09's gradient step: the trust region (9.7) and ConservativeRule::train.
+add_executable(test_conservative_update unit/test_conservative_update.cpp)
+target_link_libraries(test_conservative_update PRIVATE rl_doctest_main solutions_09_conservative_td3)
+add_test(NAME unit_conservative_update COMMAND test_conservative_update)
+set_tests_properties(unit_conservative_update PROPERTIES LABELS "unit")
 
 # The exercise tests: one file per chapter, built against solutions/ and against exercises/.
 rl_exercise_tests(ch01 01_value_iteration SOURCES exercises/ch01_value_iteration.cpp)
@@ -97,7 +102,7 @@ set_tests_properties(repository_references_resolve check_references_catches_prob
 # there with "not found".
 add_custom_target(unit_and_exercise_tests)
 add_dependencies(unit_and_exercise_tests test_common test_stats_robust test_nn test_nn_backend test_tasks
-  test_actor_critic test_swap_criteria exgen check check_references check_listings)
+  test_actor_critic test_swap_criteria test_conservative_update exgen check check_references check_listings)
 if(TARGET test_nn_alloc)
   add_dependencies(unit_and_exercise_tests test_nn_alloc)
 endif()

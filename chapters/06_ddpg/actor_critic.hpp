@@ -78,10 +78,4 @@ float critic_update(Critic& critic, CriticOptimizer& opt, const Matrix& s, const
 // Returns that loss. Exercise 6.2.
 float actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, Critic& critic, const Matrix& s);
 
-// Chapter 09's trust-region variant: the loss -(1/B) sum Q(s, pi(s)) + lambda (1/B) sum ||pi(s) - anchor(s)||^2,
-// where anchor is the target actor. The same chain rule as actor_update, with
-// dLoss/da = dQ-part + (2 lambda / B)(pi(s) - anchor(s)). Returns the whole loss.
-float actor_update_trust_region(rl::nn::Mlp& actor, rl::nn::Adam& adam, Critic& critic, rl::nn::Mlp& anchor,
-                                const Matrix& s, double lambda);
-
 }  // namespace ch06

@@ -1,12 +1,19 @@
-// What the off-policy training loop (train_loop.hpp) needs from an algorithm: an online actor and
-// a target actor (separate networks, each evaluable on its own), one gradient step on a batch, and
-// the state a checkpoint must save. DDPG (this chapter) and TD3 (chapter 07) implement it;
-// Conservative TD3 (chapter 09) wraps TD3's.
+// What the off-policy training loop (train_loop.hpp) needs from an algorithm: an online and a target
+// actor (separate networks, each evaluable on its own), the parts of one gradient step, and the state
+// a checkpoint must save. DDPG (this chapter) and TD3 (chapter 07) implement the parts; train()
+// composes them, the same for both:
+//
+//   critic_step(batch)                        the target y, then every critic regresses onto it  (6.1)-(6.2)
+//   if actor_step_due():                      DDPG: every step; TD3: every d-th                  (7.3)
+//     actor_step(batch)                       climb actor_critic()                               (6.3)
+//     Polyak: target actor, every target critic                                                  (6.4)
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
+#include "06_ddpg/actor_critic.hpp"
 #include "io/checkpoint_state.hpp"
 #include "nn/mlp.hpp"
 #include "rl/replay_buffer.hpp"
@@ -20,24 +27,37 @@ struct TrainStats {
   bool actor_updated = false;
 };
 
+// A critic and its target network.
+struct CriticPair {
+  Critic* online;
+  Critic* target;
+};
+
 class Agent {
  public:
   virtual ~Agent() = default;
   virtual rl::nn::Mlp& actor() = 0;         // pi_theta: obs -> action in [-1, 1]
   virtual rl::nn::Mlp& actor_target() = 0;  // pi_theta-
-  // One gradient step on a batch (actions in [-1, 1]).
-  virtual TrainStats train(const rl::Batch& batch) = 0;
+
+  // The parts of one gradient step (actions in [-1, 1]), in train()'s order. critic_step counts
+  // the step and fills critic_loss and q_mean.
+  virtual TrainStats critic_step(const rl::Batch& batch) = 0;
+  virtual bool actor_step_due() const = 0;
+  virtual Critic& actor_critic() = 0;            // the critic the actor climbs
+  virtual rl::nn::Adam& actor_optimizer() = 0;
+  virtual std::span<const CriticPair> critics() = 0;
+  virtual float tau() const = 0;                 // the Polyak rate of (6.4)
+
   virtual std::int64_t iterations() const = 0;  // gradient steps so far
   // Registers networks, optimisers, random streams and counters for checkpoints.
   virtual void checkpoint(rl::CheckpointState& state) = 0;
-  // Chapter 09: whether train() Polyak-averages the target actor (true for DDPG and TD3; the
-  // conservative rule turns it off after the warm-up), and the trust-region weight lambda of
-  // lambda * ||pi(s) - pi_target(s)||^2 in the actor loss (0: none).
-  virtual void set_actor_target_polyak(bool on) = 0;
-  virtual void set_trust_region(double lambda) = 0;
-  // Hard-copies every critic into its target (chapter 09's --swap-critic: Appendix D's "critic
-  // updated periodically too", at every swap; the Polyak averaging of the critics goes on).
-  virtual void copy_critics_to_targets() = 0;
+
+  // One gradient step of DDPG or TD3, as the header's pseudocode says. Exercise 6.3.
+  TrainStats train(const rl::Batch& batch);
+  // eq. (6.3): one step of the actor up actor_critic() on the batch's states; returns its loss.
+  float actor_step(const rl::Batch& batch);
+  // eq. (6.4) for the critics: every target critic follows its critic.
+  void update_critic_targets();
 };
 
 }  // namespace ch06

@@ -114,26 +114,4 @@ float critic_update(Critic& critic, CriticOptimizer& opt, const Matrix& s, const
   return loss;
 }
 
-float actor_update_trust_region(rl::nn::Mlp& actor, rl::nn::Adam& adam, Critic& critic, rl::nn::Mlp& anchor,
-                                const Matrix& s, double lambda) {
-  const Eigen::Index batch = s.cols();
-  const float inv_b = 1.0f / static_cast<float>(batch);
-  thread_local Matrix dq_buffer, da_buffer, anchor_buffer;
-  auto target_a = rl::nn::columns(anchor_buffer, actor.out(), batch);
-  target_a = anchor.forward(s);                                   // pi_target(s), held fixed
-  const rl::nn::MatrixMap a = actor.forward(s);
-  const rl::nn::MatrixMap q = critic.forward(s, a);
-  const float distance = (a - target_a).squaredNorm() * inv_b;    // (1/B) sum ||pi(s) - anchor(s)||^2
-  const float loss = -q.mean() + static_cast<float>(lambda) * distance;
-  rl::nn::MatrixMap dq = rl::nn::columns(dq_buffer, 1, batch);
-  dq.setConstant(-inv_b);
-  auto da = rl::nn::columns(da_buffer, actor.out(), batch);
-  da = critic.action_gradient(dq);
-  da += (2.0f * static_cast<float>(lambda) * inv_b) * (a - target_a);
-  actor.zero_grad();
-  actor.backward(da);
-  adam.step(actor.parameters(), actor.gradients());
-  return loss;
-}
-
 }  // namespace ch06

@@ -1,5 +1,5 @@
 // DDPG (Lillicrap et al. 2015; the paper's Algorithm 4): a deterministic actor pi_theta, a critic
-// Q_phi, and their targets, updated by Polyak averaging after every gradient step.
+// Q_phi, and their targets, updated by Polyak averaging after every gradient step (Agent::train).
 //   critic: minimise (1/B) sum (Q_phi(s, a) - y)^2,  y = r + gamma (1 - terminated) Q_phi-(s', pi_theta-(s'))   (6.1), (6.2)
 //   actor:  maximise (1/B) sum Q_phi(s, pi_theta(s)), through the critic's action gradient                      (6.3)
 //   targets: phi- <- tau phi + (1 - tau) phi-,  theta- <- tau theta + (1 - tau) theta-                          (6.4)
@@ -41,19 +41,21 @@ class Ddpg final : public Agent {
   rl::nn::Mlp& actor_target() override { return actor_target_; }
   Critic& critic() { return critic_; }
   Critic& critic_target() { return critic_target_; }
-  TrainStats train(const rl::Batch& batch) override;
+  TrainStats critic_step(const rl::Batch& batch) override;
+  bool actor_step_due() const override { return true; }
+  // Errata 11: the paper's text names the target critic; sfujim/TD3 climbs the online one.
+  Critic& actor_critic() override { return config_.actor_through_target_critic ? critic_target_ : critic_; }
+  rl::nn::Adam& actor_optimizer() override { return actor_adam_; }
+  std::span<const CriticPair> critics() override { return {&pair_, 1}; }
+  float tau() const override { return static_cast<float>(config_.tau); }
   std::int64_t iterations() const override { return iterations_; }
   void checkpoint(rl::CheckpointState& state) override;
-  void set_actor_target_polyak(bool on) override { actor_target_polyak_ = on; }
-  void set_trust_region(double lambda) override { trust_region_ = lambda; }
-  void copy_critics_to_targets() override { hard_copy(critic_target_, critic_); }
 
  private:
   DdpgConfig config_;
-  bool actor_target_polyak_ = true;
-  double trust_region_ = 0;
   rl::nn::Mlp actor_, actor_target_;
   Critic critic_, critic_target_;
+  CriticPair pair_{&critic_, &critic_target_};
   rl::nn::Adam actor_adam_;
   CriticOptimizer critic_opt_;
   Matrix y_;

@@ -1,4 +1,5 @@
-// The DDPG agent: networks, optimisers and one gradient step (Algorithm 4, lines 8-11).
+// The DDPG agent: networks, optimisers and the critic step of Algorithm 4 (lines 8-9; Agent::train
+// composes the rest).
 #include "06_ddpg/ddpg.hpp"
 
 #include "nn/params.hpp"
@@ -55,7 +56,7 @@ Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, rl::Rng& init_rng
   hard_copy(critic_target_, critic_);
 }
 
-TrainStats Ddpg::train(const rl::Batch& b) {
+TrainStats Ddpg::critic_step(const rl::Batch& b) {
   ++iterations_;
   TrainStats stats;
   // eq. (6.1): y = r + gamma (1 - terminated) Q_phi-(s', pi_theta-(s')).
@@ -64,15 +65,6 @@ TrainStats Ddpg::train(const rl::Batch& b) {
   ddpg_target(b.rewards, b.terminated, next_q, config_.gamma, y_);
   // eq. (6.2): the critic regresses onto y.
   stats.critic_loss = critic_update(critic_, critic_opt_, b.obs, b.actions, y_, &stats.q_mean);
-  // eq. (6.3): the actor climbs the critic (errata 11: the paper's text names the target critic).
-  Critic& through = config_.actor_through_target_critic ? critic_target_ : critic_;
-  stats.actor_loss = trust_region_ > 0 ? actor_update_trust_region(actor_, actor_adam_, through, actor_target_, b.obs, trust_region_)
-                                       : actor_update(actor_, actor_adam_, through, b.obs);
-  stats.actor_updated = true;
-  // eq. (6.4): both targets follow by Polyak averaging.
-  const auto tau = static_cast<float>(config_.tau);
-  if (actor_target_polyak_) rl::nn::polyak_update(actor_target_, actor_, tau);
-  polyak_update(critic_target_, critic_, tau);
   return stats;
 }
 
@@ -83,7 +75,7 @@ void Ddpg::checkpoint(rl::CheckpointState& state) {
   checkpoint_critic(state, critic_, &critic_opt_, "critic.");
   checkpoint_critic(state, critic_target_, nullptr, "critic_target.");
   state.i64("ddpg.iterations", iterations_);
-  state.boolean("ddpg.actor_target_polyak", actor_target_polyak_);
+  state.retired("ddpg.actor_target_polyak");  // a switch of earlier builds' checkpoints (format 2), read and dropped
 }
 
 std::unique_ptr<Ddpg> make_ddpg(const std::string& task, const DdpgConfig& config, std::uint64_t seed) {

@@ -392,7 +392,7 @@ void Loop::learn(std::int64_t iterations) {
   const AddElapsed timing(update_seconds_);
   for (std::int64_t k = 0; k < iterations && diverged_.empty(); ++k) {
     buffer_.sample(cfg_.batch_size, rng_.replay, batch_);
-    const TrainStats stats = agent_.train(batch_);
+    const TrainStats stats = hooks_.train ? hooks_.train(batch_) : agent_.train(batch_);
     if (cfg_.check_finite && !std::isfinite(stats.critic_loss))
       diverged_ = fmt::format("the critic loss is {} at gradient step {} (environment step {})", stats.critic_loss,
                               agent_.iterations(), s_.step);

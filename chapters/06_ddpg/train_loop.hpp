@@ -81,6 +81,8 @@ struct LoopHooks {
   // or, with collect_every_step, before every step with the step number.
   std::function<bool(std::int64_t episode_or_step)> collect_with_target;
   bool collect_every_step = false;
+  // One gradient step in place of agent.train(batch).
+  std::function<TrainStats(const rl::Batch& batch)> train;
   // After each evaluation, with both actors' returns (target empty if not evaluated).
   std::function<void(std::int64_t step, const std::vector<rl::EpisodeResult>& online,
                      const std::vector<rl::EpisodeResult>& target)> after_evaluation;

@@ -2,9 +2,11 @@
 //   target policy smoothing: a' = clip(pi_theta-(s') + clip(eps, -c, c), -1, 1), eps ~ N(0, sigma^2)   (7.1)
 //   clipped double Q:        y = r + gamma (1 - terminated) min(Q_phi1-(s', a'), Q_phi2-(s', a'))      (7.2)
 //   delayed updates:         the actor and all targets change once every d critic steps               (7.3)
-// Both critics regress onto the same y; the actor climbs Q_phi1 (chapter 06's actor_update).
+// Both critics regress onto the same y; the actor climbs Q_phi1 (chapter 06's actor_update). Td3
+// implements the parts of chapter 06's Agent; Agent::train composes them as for DDPG.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -46,28 +48,26 @@ class Td3 final : public ch06::Agent {
   rl::nn::Mlp& actor_target() override { return actor_target_; }
   ch06::Critic& critic(int i) { return i == 0 ? critic1_ : critic2_; }
   ch06::Critic& critic_target(int i) { return i == 0 ? critic1_target_ : critic2_target_; }
-  ch06::TrainStats train(const rl::Batch& batch) override;
+  ch06::TrainStats critic_step(const rl::Batch& batch) override;
+  bool actor_step_due() const override { return policy_update_due(iterations_, config_.policy_frequency); }  // (7.3)
+  ch06::Critic& actor_critic() override { return config_.base.actor_through_target_critic ? critic1_target_ : critic1_; }
+  rl::nn::Adam& actor_optimizer() override { return actor_adam_; }
+  std::span<const ch06::CriticPair> critics() override { return pairs_; }
+  float tau() const override { return static_cast<float>(config_.base.tau); }
   std::int64_t iterations() const override { return iterations_; }
   void checkpoint(rl::CheckpointState& state) override;
-  void set_actor_target_polyak(bool on) override { actor_target_polyak_ = on; }
-  void set_trust_region(double lambda) override { trust_region_ = lambda; }
-  void copy_critics_to_targets() override {
-    ch06::hard_copy(critic1_target_, critic1_);
-    ch06::hard_copy(critic2_target_, critic2_);
-  }
 
  private:
   void draw_target_noise(Eigen::Index rows, Eigen::Index cols);
   Td3Config config_;
   rl::nn::Mlp actor_, actor_target_;
   ch06::Critic critic1_, critic2_, critic1_target_, critic2_target_;
+  std::array<ch06::CriticPair, 2> pairs_{{{&critic1_, &critic1_target_}, {&critic2_, &critic2_target_}}};
   rl::nn::Adam actor_adam_;
   ch06::CriticOptimizer critic1_opt_, critic2_opt_;
   rl::Rng noise_rng_;  // the target smoothing noise
   Matrix noise_, next_a_, y_;
   std::int64_t iterations_ = 0;
-  bool actor_target_polyak_ = true;
-  double trust_region_ = 0;
 };
 
 // The agent for `task`, seeded as every chapter seeds it: parameters from the run's stream "init",

@@ -48,7 +48,7 @@ void Td3::draw_target_noise(Eigen::Index rows, Eigen::Index cols) {
   }
 }
 
-ch06::TrainStats Td3::train(const rl::Batch& b) {
+ch06::TrainStats Td3::critic_step(const rl::Batch& b) {
   ++iterations_;
   ch06::TrainStats stats;
   const Eigen::Index batch = b.obs.cols(), act = b.actions.rows();
@@ -63,17 +63,6 @@ ch06::TrainStats Td3::train(const rl::Batch& b) {
   const float loss1 = ch06::critic_update(critic1_, critic1_opt_, b.obs, b.actions, y_, &stats.q_mean);
   const float loss2 = ch06::critic_update(critic2_, critic2_opt_, b.obs, b.actions, y_);
   stats.critic_loss = 0.5f * (loss1 + loss2);
-  // eq. (7.3): every d-th step, the actor climbs Q1, then the targets follow.
-  if (!policy_update_due(iterations_, config_.policy_frequency)) return stats;
-  ch06::Critic& through = config_.base.actor_through_target_critic ? critic1_target_ : critic1_;
-  stats.actor_loss = trust_region_ > 0
-                         ? ch06::actor_update_trust_region(actor_, actor_adam_, through, actor_target_, b.obs, trust_region_)
-                         : ch06::actor_update(actor_, actor_adam_, through, b.obs);
-  stats.actor_updated = true;
-  const auto tau = static_cast<float>(config_.base.tau);
-  if (actor_target_polyak_) rl::nn::polyak_update(actor_target_, actor_, tau);
-  ch06::polyak_update(critic1_target_, critic1_, tau);
-  ch06::polyak_update(critic2_target_, critic2_, tau);
   return stats;
 }
 
@@ -87,7 +76,7 @@ void Td3::checkpoint(rl::CheckpointState& state) {
   ch06::checkpoint_critic(state, critic2_target_, nullptr, "critic2_target.");
   state.rng("td3.target_noise", noise_rng_);
   state.i64("td3.iterations", iterations_);
-  state.boolean("td3.actor_target_polyak", actor_target_polyak_);
+  state.retired("td3.actor_target_polyak");  // a switch of earlier builds' checkpoints (format 2), read and dropped
 }
 
 std::unique_ptr<Td3> make_td3(const std::string& task, const Td3Config& config, std::uint64_t seed) {

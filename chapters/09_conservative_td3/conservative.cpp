@@ -75,9 +75,7 @@ ConservativeRule::ConservativeRule(const ConservativeConfig& config, ch06::Agent
       noise_rng_(rl::Rng::stream(seed, "param_noise")),
       bootstrap_rng_(rl::Rng::stream(seed, "bootstrap")),
       swaps_table_({"step", "criterion", "n_online", "n_target", "mean_online", "mean_target", "std_online",
-                    "std_target", "statistic", "dof", "p_value", "swap", "escape"}) {
-  agent_.set_trust_region(config_.trust_region);
-}
+                    "std_target", "statistic", "dof", "p_value", "swap", "escape"}) {}
 
 void ConservativeRule::after_evaluation(std::int64_t step, const std::vector<rl::EpisodeResult>& online,
                                         const std::vector<rl::EpisodeResult>& target) {
@@ -85,10 +83,7 @@ void ConservativeRule::after_evaluation(std::int64_t step, const std::vector<rl:
     last_change_ = step;
     return;
   }
-  if (!testing_) {
-    testing_ = true;
-    agent_.set_actor_target_polyak(false);  // from now on the target changes only by swaps
-  }
+  testing_ = true;  // from now on the target actor changes only by swaps (train(), (9.5))
   std::vector<double> x, y;
   for (const auto& e : online) x.push_back(e.ret);
   for (const auto& e : target) y.push_back(e.ret);
@@ -100,7 +95,8 @@ void ConservativeRule::after_evaluation(std::int64_t step, const std::vector<rl:
                                             config_.param_noise, agent_.actor(), agent_.actor_target(), noise_rng_);
   if (outcome == Outcome::kSwap) {
     ++swaps_;
-    if (config_.swap_critic) agent_.copy_critics_to_targets();
+    if (config_.swap_critic)  // every critic into its target too (Appendix D's "critic updated periodically")
+      for (const ch06::CriticPair& c : agent_.critics()) ch06::hard_copy(*c.target, *c.online);
   }
   if (outcome == Outcome::kEscape) ++escapes_;
   swaps_table_.row(step, d.criterion, d.online.n, d.target.n, d.online.mean, d.target.mean, d.online.std,
@@ -116,6 +112,7 @@ ch06::LoopHooks ConservativeRule::hooks() {
     // The authors' code starts with the target actor and alternates at every reset.
     h.collect_with_target = [mode](std::int64_t n) { return mode == "target" || n % 2 == 0; };
   }
+  h.train = [this](const rl::Batch& b) { return train(b); };
   h.after_evaluation = [this](std::int64_t step, const std::vector<rl::EpisodeResult>& online,
                               const std::vector<rl::EpisodeResult>& target) { after_evaluation(step, online, target); };
   h.checkpoint = [this](rl::CheckpointState& state) {

@@ -58,10 +58,22 @@ Outcome conservative_step(bool swap, std::int64_t step, std::int64_t& last_chang
 // With escape_on_tie off, such a test restarts the escape's clock.
 bool flat_tie(const rl::stats::Decision& d);
 
+// The trust-region actor step (Section 5's heuristic (i)): one Adam step of the actor on
+//   -(1/B) sum Q(s, pi(s)) + lambda (1/B) sum ||pi(s) - anchor(s)||^2,   anchor = the target actor,
+// through `critic`. The chain rule of chapter 06's actor_update with one more term in dLoss/da,
+// (2 lambda / B)(pi(s) - anchor(s)): eq. (9.7). Returns the whole loss. `scratch` holds the buffers.
+struct TrustRegionScratch {
+  ch06::Matrix dq, da, anchor;
+};
+float trust_region_actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, ch06::Critic& critic, rl::nn::Mlp& anchor,
+                                const ch06::Matrix& s, double lambda, TrustRegionScratch& scratch);
+
 class ConservativeRule {
  public:
   ConservativeRule(const ConservativeConfig& config, ch06::Agent& agent, std::uint64_t seed);
   ch06::LoopHooks hooks();
+  // One gradient step: Algorithm 5, lines 8-10, on the base agent's parts (conservative_update.cpp).
+  ch06::TrainStats train(const rl::Batch& batch);
   std::int64_t swaps() const { return swaps_; }
   std::int64_t escapes() const { return escapes_; }
 
@@ -74,6 +86,7 @@ class ConservativeRule {
   rl::CsvTable swaps_table_;
   std::int64_t last_change_ = 0, swaps_ = 0, escapes_ = 0, tests_ = 0;
   bool testing_ = false;  // swap_start reached: the target actor has stopped Polyak averaging
+  TrustRegionScratch scratch_;
 };
 
 }  // namespace ch09

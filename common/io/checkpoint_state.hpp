@@ -11,10 +11,12 @@
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nn/serialize.hpp"
@@ -73,13 +75,32 @@ class CheckpointState {
     before_save_.push_back(std::move(before_save));
     after_load_.push_back(std::move(after_load));
   }
+  // A name that earlier builds wrote at this place and this one no longer does (one int64 value):
+  // save() leaves it out; load() also accepts a file that has it, and drops its value.
+  void retired(const std::string& name) {
+    auto& w = stage(1);
+    retired_.push_back({tensors_.size(), {name, nn::NamedTensor::kInt64, w.data(), 1, 1}});
+  }
   void save(const std::filesystem::path& path) {
     for (auto& f : before_save_) f();
     for (auto& f : pre_) f();
     nn::save_tensors(path, tensors_);
   }
   void load(const std::filesystem::path& path) {
-    nn::load_tensors(path, tensors_);
+    try {
+      nn::load_tensors(path, tensors_);
+    } catch (const std::exception&) {
+      if (retired_.empty()) throw;
+      const std::exception_ptr today = std::current_exception();  // the error worth reporting
+      std::vector<nn::NamedTensor> earlier = tensors_;
+      for (auto it = retired_.rbegin(); it != retired_.rend(); ++it)
+        earlier.insert(earlier.begin() + static_cast<std::ptrdiff_t>(it->first), it->second);
+      try {
+        nn::load_tensors(path, earlier);
+      } catch (const std::exception&) {
+        std::rethrow_exception(today);
+      }
+    }
     for (auto& f : post_) f();
     for (auto& f : after_load_) f();
   }
@@ -95,6 +116,7 @@ class CheckpointState {
   std::deque<std::vector<std::int64_t>> staging_;  // stable addresses
   std::vector<std::function<void()>> pre_, post_, before_save_, after_load_;
   std::vector<std::shared_ptr<void>> held_;
+  std::vector<std::pair<std::size_t, nn::NamedTensor>> retired_;  // (position among tensors_, tensor)
 };
 
 }  // namespace rl

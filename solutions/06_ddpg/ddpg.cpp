@@ -1,8 +1,10 @@
-// DDPG's two lessons: the critic's target (exercise 6.1) and the actor's update through the
-// critic's action gradient, the chain rule written out (exercise 6.2). Chapter 06, eqs. (6.1)-(6.3).
+// DDPG's three lessons: the critic's target (exercise 6.1), the actor's update through the
+// critic's action gradient, the chain rule written out (exercise 6.2), and one gradient step
+// composed from its parts, in their order (exercise 6.3). Chapter 06, eqs. (6.1)-(6.4).
 #include "06_ddpg/ddpg.hpp"
 
 #include "core/error.hpp"
+#include "nn/params.hpp"
 
 namespace ch06 {
 
@@ -36,6 +38,25 @@ float actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, Critic& critic, const
   adam.step(actor.parameters(), actor.gradients());
   return loss;
   // EXERCISE 6.2 END
+}
+
+TrainStats Agent::train(const rl::Batch& b) {
+  // EXERCISE 6.3 BEGIN: one gradient step from its parts, Algorithm 4 lines 8-10, eqs. (6.1)-(6.4)
+  // HINT: the critic learns first, from the targets as they are; the actor then climbs the critic
+  // HINT: as it is after its step; the targets follow last, so the next y comes from networks that
+  // HINT: moved by tau.
+  // HINT: critic_step(b) returns the stats with critic_loss and q_mean filled. TD3 skips the rest on
+  // HINT: most steps: actor_step_due() says whether this is an actor step.
+  // HINT: actor_step(b) returns the actor's loss (6.3); set stats.actor_updated. Then (6.4):
+  // HINT: rl::nn::polyak_update(actor_target(), actor(), tau()) and update_critic_targets().
+  TrainStats stats = critic_step(b);                      // (6.1)-(6.2); TD3: (7.1)-(7.2)
+  if (!actor_step_due()) return stats;                    // TD3: (7.3)
+  stats.actor_loss = actor_step(b);                       // (6.3)
+  stats.actor_updated = true;
+  rl::nn::polyak_update(actor_target(), actor(), tau());  // (6.4): the target actor,
+  update_critic_targets();                                // then every target critic
+  return stats;
+  // EXERCISE 6.3 END
 }
 
 }  // namespace ch06

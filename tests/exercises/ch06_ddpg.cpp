@@ -1,9 +1,12 @@
 // Chapter 06 exercise tests: 6.1 the critic target, 6.2 the actor update through the critic's
 // action gradient (checked against finite differences of an independent double-precision forward
-// pass of actor and critic together). Built against solutions/ and exercises/.
+// pass of actor and critic together), 6.3 one gradient step composed from its parts (against a
+// recording agent). Built against solutions/ and exercises/.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "06_ddpg/ddpg.hpp"
@@ -34,6 +37,45 @@ double actor_loss_double(const rl::nn::Mlp& actor, const rl::nn::Mlp& critic, co
   sa << sd, a;
   return -forward_double(critic, sa, false).mean();
 }
+
+// An agent whose parts record their calls. Its critic step moves the critic by a fixed amount, so
+// an actor step taken before it climbs a different critic than one taken after it.
+class Recorder final : public ch06::Agent {
+ public:
+  explicit Recorder(rl::Rng& rng)
+      : actor_(ch06::make_actor(3, 2, {6}, "pytorch", rng)), actor_target_(ch06::make_actor(3, 2, {6}, "pytorch", rng)),
+        critic_(3, 2, {6}, 0), critic_target_(critic_), adam_(actor_.parameters().size(), ch06::adam_config(1e-2)) {
+    ch06::init_critic(critic_, "pytorch", rng);
+    ch06::init_critic(critic_target_, "pytorch", rng);
+  }
+  rl::nn::Mlp& actor() override { return actor_; }
+  rl::nn::Mlp& actor_target() override { return actor_target_; }
+  ch06::TrainStats critic_step(const rl::Batch&) override {
+    calls.push_back("critic_step");
+    critic_.nets()[0]->parameters().array() += 0.05f;  // the critic learned something
+    ch06::TrainStats stats;
+    stats.critic_loss = 1.5f;
+    stats.q_mean = 2.5f;
+    return stats;
+  }
+  bool actor_step_due() const override { return due; }
+  ch06::Critic& actor_critic() override { return critic_; }
+  rl::nn::Adam& actor_optimizer() override { return adam_; }
+  std::span<const ch06::CriticPair> critics() override {
+    calls.push_back("critics");
+    return {&pair_, 1};
+  }
+  float tau() const override { return 0.25f; }
+  std::int64_t iterations() const override { return 0; }
+  void checkpoint(rl::CheckpointState&) override {}
+
+  std::vector<std::string> calls;
+  bool due = true;
+  rl::nn::Mlp actor_, actor_target_;
+  ch06::Critic critic_, critic_target_;
+  ch06::CriticPair pair_{&critic_, &critic_target_};
+  rl::nn::Adam adam_;
+};
 
 }  // namespace
 
@@ -127,5 +169,46 @@ TEST_SUITE("ch06") {
     cfg.eval_in_budget = false;
     cfg.buffer_size = 5000;
     CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 5000, "never more than --buffer-size");
+  }
+
+  TEST_CASE("6.3 one gradient step: the critic step, then (when due) the actor step and the targets") {
+    rl::Rng rng(21);
+    rl::Batch b;
+    b.obs = rl::nn::uniform_matrix(3, 8, rng, -1, 1);
+    Recorder agent(rng);
+    const Eigen::VectorXf actor0 = agent.actor_.parameters(), target0 = agent.actor_target_.parameters();
+    const Eigen::VectorXf critic_target0 = agent.critic_target_.nets()[0]->parameters();
+
+    agent.due = false;  // a TD3 critic-only step
+    const ch06::TrainStats only = agent.train(b);
+    CHECK_MESSAGE(agent.calls == std::vector<std::string>{"critic_step"},
+                  "a step that is not an actor step runs critic_step alone: no actor step, no target update");
+    CHECK_MESSAGE(!only.actor_updated, "stats.actor_updated stays false on a critic-only step");
+    CHECK_MESSAGE((only.critic_loss == 1.5f && only.q_mean == 2.5f), "train returns critic_step's critic_loss and q_mean");
+    CHECK_MESSAGE(agent.actor_.parameters() == actor0, "the actor must not move on a critic-only step");
+    CHECK_MESSAGE(agent.actor_target_.parameters() == target0, "the targets must not move on a critic-only step");
+
+    // What an actor step after the critic step gives: chapter 06's actor_update on the moved critic.
+    ch06::Critic moved(agent.critic_);
+    moved.nets()[0]->parameters().array() += 0.05f;
+    rl::nn::Mlp expected_actor(agent.actor_);
+    rl::nn::Adam expected_adam(expected_actor.parameters().size(), ch06::adam_config(1e-2));
+    const float expected_loss = ch06::actor_update(expected_actor, expected_adam, moved, b.obs);
+
+    agent.calls.clear();
+    agent.due = true;
+    const ch06::TrainStats full = agent.train(b);
+    REQUIRE_MESSAGE(!agent.calls.empty(), "train must call critic_step");
+    CHECK_MESSAGE(agent.calls.front() == "critic_step", "the critic learns first (Algorithm 4, line 8)");
+    CHECK_MESSAGE(full.actor_updated, "stats.actor_updated is true after an actor step");
+    CHECK_MESSAGE(full.actor_loss == expected_loss, "stats.actor_loss is actor_step's loss, on the critic after its step");
+    CHECK_MESSAGE(agent.actor_.parameters() == expected_actor.parameters(),
+                  "the actor climbs the critic as it is after critic_step: actor_step comes after it (line 9)");
+    const Eigen::VectorXf polyak = 0.25f * expected_actor.parameters() + 0.75f * target0;
+    CHECK_MESSAGE((agent.actor_target_.parameters() - polyak).cwiseAbs().maxCoeff() < 1e-6f,
+                  "(6.4): target = tau * actor + (1 - tau) * target, with the actor after its step, tau = 0.25 here");
+    const Eigen::VectorXf critic_polyak = 0.25f * agent.critic_.nets()[0]->parameters() + 0.75f * critic_target0;
+    CHECK_MESSAGE((agent.critic_target_.nets()[0]->parameters() - critic_polyak).cwiseAbs().maxCoeff() < 1e-6f,
+                  "(6.4): every target critic follows its critic (update_critic_targets)");
   }
 }

@@ -235,7 +235,7 @@ rl_smoke(ch07_td3_2018_episode_beta RC 0 CLEAN ${scratch}/ch07_2018 FOLDER ${scr
          COMMAND $<TARGET_FILE:ch07_td3> --preset td3-2018 --train-schedule episode --target-noise beta --task InvertedPendulum
                  ${short} --out ${scratch}/ch07_2018 --quiet)
 # (A long run opens its folder before it trains, so that it can be resumed; hence CLEAN, not ABSENT.)
-rl_smoke(ch06_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 6\\.[12] is not implemented yet" CLEAN ${scratch}/mine06
+rl_smoke(ch06_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 6\\.[1-3] is not implemented yet" CLEAN ${scratch}/mine06
          COMMAND $<TARGET_FILE:ch06_ddpg_mine> --task Hopper ${short} --out ${scratch}/mine06 --quiet)
 rl_smoke(ch07_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 7\\.[123] is not implemented yet" CLEAN ${scratch}/mine07
          COMMAND $<TARGET_FILE:ch07_td3_mine> --task Hopper ${short} --out ${scratch}/mine07 --quiet)

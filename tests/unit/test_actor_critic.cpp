@@ -175,4 +175,38 @@ TEST_SUITE("actor_critic") {
     rl::CsvTable w({"step", "other"});
     CHECK_THROWS(w.restore(t.str()));
   }
+
+  TEST_CASE("checkpoint state: a retired name is left out by save, and read and dropped by load") {
+    const auto older_file = scratch("rl_retired_older.bin"), newer_file = scratch("rl_retired_newer.bin");
+    std::int64_t a = 11, b = 22;
+    bool flag = true;
+    rl::CheckpointState older;  // an earlier build's layout: a switch between two values
+    older.i64("a", a);
+    older.boolean("agent.switch", flag);
+    older.i64("b", b);
+    older.save(older_file);
+    std::int64_t a2 = 0, b2 = 0;
+    rl::CheckpointState newer;
+    newer.i64("a", a2);
+    newer.retired("agent.switch");
+    newer.i64("b", b2);
+    newer.load(older_file);
+    CHECK_MESSAGE((a2 == 11 && b2 == 22), "the values around the retired one come back from the older file");
+    newer.save(newer_file);
+    std::int64_t a3 = 0, b3 = 0;
+    rl::CheckpointState plain;  // the layout newer builds write: no switch
+    plain.i64("a", a3);
+    plain.i64("b", b3);
+    plain.load(newer_file);
+    CHECK_MESSAGE((a3 == 11 && b3 == 22), "save() leaves the retired name out");
+    newer.load(newer_file);  // and a newer build reads its own files
+    std::int64_t c = 0;
+    rl::CheckpointState other;  // a file that differs in another way is still refused, with today's message
+    other.i64("a", a3);
+    other.retired("agent.switch");
+    other.i64("c", c);
+    CHECK_THROWS_WITH(other.load(older_file), doctest::Contains("holds 3 tensors, expected 2"));
+    std::filesystem::remove(older_file);
+    std::filesystem::remove(newer_file);
+  }
 }

@@ -1,5 +1,5 @@
-// The TD3 training step that bench_td3_update times: chapter 07's own update (ch07::Td3::train,
-// sfujim/TD3's train()) on a fixed random batch, so the benchmark measures the update the
+// The TD3 training step that bench_td3_update times: chapter 07's own update (Agent::train on a
+// ch07::Td3, sfujim/TD3's train()) on a fixed random batch, so the benchmark measures the update the
 // training loop runs, not a copy of it. Also the list of its matrix products, for the GEMM limit.
 #pragma once
 
