@@ -34,6 +34,8 @@ file(WRITE "${repo}/docs/notes.md" "# The notes\n\nBack to the [guide](../README
 set(outside "shar")
 file(WRITE "${repo}/src/main.cpp" "// The paper is in ../${outside}ed/paper.\nint helper() { return 0; }\nint main() { return helper(); }\n")
 file(WRITE "${repo}/src/run.sh" "echo run\n")
+string(ASCII 8 backspace)
+file(WRITE "${repo}/docs/typo.md" "# Typo\n\nThe mean $${backspace}ar x$.\n")
 execute_process(COMMAND git init -q WORKING_DIRECTORY "${repo}" RESULT_VARIABLE rc)
 execute_process(COMMAND git add -A WORKING_DIRECTORY "${repo}" RESULT_VARIABLE rc2)
 if(NOT rc EQUAL 0 OR NOT rc2 EQUAL 0)
@@ -53,7 +55,8 @@ set(expected
   "README.md:20: link (../elsewhere.md) leads outside the repository"
   "README.md:21: link (docs/untracked.md): docs/untracked.md is not tracked by git"
   "README.md:22: `gone_function()`: no function gone_function is called or defined in the project's C++ sources"
-  "src/main.cpp:1: names ${outside}ed/, a folder outside the repository")
+  "src/main.cpp:1: names ${outside}ed/, a folder outside the repository"
+  "docs/typo.md:3: a control character (0x08) at column 11: remove it or write it as an escape")
 foreach(line IN LISTS expected)
   string(FIND "${out}" "${line}" at)
   if(at EQUAL -1)

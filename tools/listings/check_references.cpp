@@ -2,7 +2,7 @@
 //   check_references ROOT
 // The files are those `git ls-files` lists (a fresh clone has nothing else); a checker run outside
 // a git checkout (no ROOT/.git) says so and exits 0. One line per problem, FILE:LINE: what is wrong;
-// exit 1 if any. Three checks:
+// exit 1 if any. Four checks:
 //  links    every relative Markdown link or image, [text](path), [text](path#anchor), (#anchor) and
 //           [label]: path, in a tracked .md file names a tracked file or folder, and its anchor is a
 //           heading of the target .md file (GitHub's slug: lowercase, punctuation but '-' and '_'
@@ -16,10 +16,14 @@
 //           VAR= prefix are dropped first. Not checked: placeholders and globs (a word with * ? $ < >
 //           { } [ ], NN, N.k or ...), paths git ignores (build/, runs/: .gitignore) and fenced code.
 //  outside  no tracked text file names the folder `shared` + '/', which is not in the repository.
+//  control  no tracked .md or C++ file holds a control character but tab, newline and carriage
+//           return (a backspace or form feed is what "\b" or "\f" becomes in an unescaped string of
+//           the script that wrote the text); tests/ is not checked, its inputs may be bad on purpose.
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -421,6 +425,26 @@ struct Checker {
     }
   }
 
+  void check_control(const std::string& file, const std::string& text) {
+    const auto ends = [&](const char* ext) { return file.size() >= std::strlen(ext) && file.ends_with(ext); };
+    if (file.starts_with("tests/") || !(ends(".md") || ends(".cpp") || ends(".hpp"))) return;
+    int line = 1, column = 1;
+    for (const char ch : text) {
+      const auto c = static_cast<unsigned char>(ch);
+      if (c == '\n') {
+        ++line;
+        column = 1;
+        continue;
+      }
+      if (c < 0x20 && c != '\t' && c != '\r') {
+        problems.push_back({file, line, fmt::format("a control character (0x{:02x}) at column {}: remove it or write it "
+                                                    "as an escape", c, column)});
+        return;  // one line per file is enough
+      }
+      ++column;
+    }
+  }
+
   void check_outside(const std::string& file, const std::string& text) {
     if (text.find('\0') != std::string::npos) return;  // binary
     const std::string folder = std::string("shared") + '/';
@@ -500,6 +524,7 @@ int main(int argc, char** argv) try {
       c.check_markdown(f, text);
     }
     c.check_outside(f, text);
+    c.check_control(f, text);
     const std::string ext = fs::path(f).extension().string();
     if (ext == ".cpp" || ext == ".hpp" || ext == ".h") c.read_source(text);
   }
