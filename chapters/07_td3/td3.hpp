@@ -48,6 +48,7 @@ class Td3 final : public ch06::Agent {
   rl::nn::Mlp& actor_target() override { return actor_target_; }
   ch06::Critic& critic(int i) { return i == 0 ? critic1_ : critic2_; }
   ch06::Critic& critic_target(int i) { return i == 0 ? critic1_target_ : critic2_target_; }
+  // (7.1)-(7.2): the smoothed target action, one clipped double-Q target, both critics onto it. Exercise 7.4.
   ch06::TrainStats critic_step(const rl::Batch& batch) override;
   bool actor_step_due() const override { return policy_update_due(iterations_, config_.policy_frequency); }  // (7.3)
   ch06::Critic& actor_critic() override { return config_.base.actor_through_target_critic ? critic1_target_ : critic1_; }

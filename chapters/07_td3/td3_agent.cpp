@@ -48,24 +48,6 @@ void Td3::draw_target_noise(Eigen::Index rows, Eigen::Index cols) {
   }
 }
 
-ch06::TrainStats Td3::critic_step(const rl::Batch& b) {
-  ++iterations_;
-  ch06::TrainStats stats;
-  const Eigen::Index batch = b.obs.cols(), act = b.actions.rows();
-  // eq. (7.1): smoothed target actions.
-  draw_target_noise(act, batch);
-  const rl::nn::MatrixMap target_a = actor_target_.forward(b.next_obs);
-  smoothed_target_action(target_a, noise_.leftCols(batch), config_.noise_clip, next_a_);
-  // eq. (7.2): the clipped double-Q target, shared by both critics.
-  const rl::nn::MatrixMap q1 = critic1_target_.forward(b.next_obs, next_a_);
-  const rl::nn::MatrixMap q2 = critic2_target_.forward(b.next_obs, next_a_);
-  clipped_double_q_target(b.rewards, b.terminated, q1, q2, config_.base.gamma, y_);
-  const float loss1 = ch06::critic_update(critic1_, critic1_opt_, b.obs, b.actions, y_, &stats.q_mean);
-  const float loss2 = ch06::critic_update(critic2_, critic2_opt_, b.obs, b.actions, y_);
-  stats.critic_loss = 0.5f * (loss1 + loss2);
-  return stats;
-}
-
 void Td3::checkpoint(rl::CheckpointState& state) {
   state.network(actor_, "actor.");
   state.adam(actor_adam_, "actor.");

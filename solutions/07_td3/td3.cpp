@@ -1,4 +1,5 @@
-// TD3's three changes to DDPG (chapter 07, eqs. (7.1)-(7.3)): exercises 7.1, 7.2, 7.3.
+// TD3's three changes to DDPG (chapter 07, eqs. (7.1)-(7.3)): exercises 7.1, 7.2, 7.3; and TD3's
+// critic step, which puts (7.1) and (7.2) together: exercise 7.4.
 #include "07_td3/td3.hpp"
 
 #include "core/error.hpp"
@@ -32,6 +33,31 @@ bool policy_update_due(std::int64_t iteration, int policy_frequency) {
   // HINT: with d = policy_frequency, steps d, 2d, 3d, ... update the actor (iteration counts from 1).
   return iteration % policy_frequency == 0;
   // EXERCISE 7.3 END
+}
+
+ch06::TrainStats Td3::critic_step(const rl::Batch& b) {
+  ++iterations_;
+  ch06::TrainStats stats;
+  const Eigen::Index batch = b.obs.cols(), act = b.actions.rows();
+  // EXERCISE 7.4 BEGIN: TD3's critic step: the smoothed target action (7.1), one clipped double-Q target (7.2), both critics
+  // HINT: y comes from the target networks only: the target actor at s', smoothed with fresh noise,
+  // HINT: then both target critics at (s', a'). Both online critics then regress onto that same y.
+  // HINT: draw_target_noise(act, batch) fills noise_ (its first batch columns); actor_target_.forward
+  // HINT: gives pi_theta-(s'); smoothed_target_action(..., config_.noise_clip, next_a_) is (7.1).
+  // HINT: critic1_target_ and critic2_target_ at (b.next_obs, next_a_), then clipped_double_q_target
+  // HINT: into y_ (7.2). ch06::critic_update for critic1_ (with &stats.q_mean) and critic2_, each with
+  // HINT: its own optimiser; stats.critic_loss is the mean of the two losses.
+  draw_target_noise(act, batch);
+  const rl::nn::MatrixMap target_a = actor_target_.forward(b.next_obs);
+  smoothed_target_action(target_a, noise_.leftCols(batch), config_.noise_clip, next_a_);  // (7.1)
+  const rl::nn::MatrixMap q1 = critic1_target_.forward(b.next_obs, next_a_);
+  const rl::nn::MatrixMap q2 = critic2_target_.forward(b.next_obs, next_a_);
+  clipped_double_q_target(b.rewards, b.terminated, q1, q2, config_.base.gamma, y_);        // (7.2)
+  const float loss1 = ch06::critic_update(critic1_, critic1_opt_, b.obs, b.actions, y_, &stats.q_mean);
+  const float loss2 = ch06::critic_update(critic2_, critic2_opt_, b.obs, b.actions, y_);
+  stats.critic_loss = 0.5f * (loss1 + loss2);
+  // EXERCISE 7.4 END
+  return stats;
 }
 
 }  // namespace ch07

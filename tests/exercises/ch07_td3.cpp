@@ -1,5 +1,6 @@
 // Chapter 07 exercise tests: 7.1 the smoothed target action, 7.2 the clipped double-Q target,
-// 7.3 the delayed update schedule, by hand and inside the TD3 agent.
+// 7.3 the delayed update schedule, by hand; 7.4 TD3's critic step, against the same step built
+// from chapter 06's pieces on copies of the networks, and the whole TD3 step around it.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -65,7 +66,7 @@ TEST_SUITE("ch07") {
     CHECK(ch07::policy_update_due(6, 3));
   }
 
-  TEST_CASE("7.3 inside TD3: actor and targets change only on every d-th step; critics on every step") {
+  TEST_CASE("7.4 inside TD3: actor and targets change only on every d-th step; critics on every step") {
     rl::Rng init(1);
     ch07::Td3Config cfg;
     cfg.base.hidden = {8, 8};
@@ -88,7 +89,7 @@ TEST_SUITE("ch07") {
     CHECK(agent.iterations() == 6);
   }
 
-  TEST_CASE("7.2 inside TD3: both critics regress onto one target") {
+  TEST_CASE("7.4 inside TD3: both critics regress onto one target") {
     // After one step from identical critics and the same batch, Adam moves both the same way only
     // if they saw the same y: make critic 2 a copy of critic 1 and compare.
     rl::Rng init(5);
@@ -99,5 +100,42 @@ TEST_SUITE("ch07") {
     rl::Rng rng(7);
     agent.train(random_batch(3, 1, 8, rng));
     CHECK(agent.critic(1).nets()[0]->parameters() == agent.critic(0).nets()[0]->parameters());
+  }
+
+  TEST_CASE("7.4 critic step: y from the target networks, (7.1) then (7.2), both critics onto it") {
+    rl::Rng init(9);
+    ch07::Td3Config cfg;
+    cfg.base.hidden = {8};
+    cfg.policy_noise = 0;  // no smoothing noise: a' = clip(pi_theta-(s'), -1, 1), which the test can compute
+    ch07::Td3 agent(3, 2, cfg, init, rl::Rng(10));
+    rl::Rng rng(11);
+    rl::Batch b = random_batch(3, 2, 6, rng);
+    b.terminated(0, 1) = 1;  // one true end: no bootstrap there
+    // The same step from chapter 06's pieces, on copies taken before it.
+    rl::nn::Mlp actor_target(agent.actor_target());
+    ch06::Critic c1(agent.critic(0)), c2(agent.critic(1)), t1(agent.critic_target(0)), t2(agent.critic_target(1));
+    const Matrix next_a = actor_target.forward(b.next_obs).cwiseMax(-1.0f).cwiseMin(1.0f);
+    const Matrix q1 = t1.forward(b.next_obs, next_a), q2 = t2.forward(b.next_obs, next_a);
+    Matrix y(1, 6);
+    for (int j = 0; j < 6; ++j)
+      y(0, j) = b.rewards(0, j) + static_cast<float>(cfg.base.gamma) * (1.0f - b.terminated(0, j)) * std::min(q1(0, j), q2(0, j));
+    const rl::nn::AdamConfig adam = ch06::adam_config(cfg.base.critic_learning_rate, cfg.base.critic_weight_decay);
+    ch06::CriticOptimizer o1(c1, adam), o2(c2, adam);
+    float q_mean = 0;
+    const float loss1 = ch06::critic_update(c1, o1, b.obs, b.actions, y, &q_mean);
+    const float loss2 = ch06::critic_update(c2, o2, b.obs, b.actions, y);
+
+    const ch06::TrainStats stats = agent.critic_step(b);
+    CHECK_MESSAGE(agent.iterations() == 1, "critic_step counts the gradient step (the delay (7.3) reads the count)");
+    CHECK_MESSAGE(agent.critic(0).nets()[0]->parameters() == c1.nets()[0]->parameters(),
+                  "critic 1 takes one critic_update step onto y = r + gamma (1 - terminated) min(Q1-(s', a'), Q2-(s', a')), "
+                  "a' the target actor's smoothed action at s': the target networks, not the online ones");
+    CHECK_MESSAGE(agent.critic(1).nets()[0]->parameters() == c2.nets()[0]->parameters(),
+                  "critic 2 regresses onto the same y as critic 1, computed once before either step");
+    CHECK_MESSAGE(stats.critic_loss == 0.5f * (loss1 + loss2), "critic_loss is the mean of the two critics' losses");
+    CHECK_MESSAGE(stats.q_mean == q_mean, "q_mean is critic 1's mean Q(s, a) before its step (critic_update's q_mean)");
+    CHECK_MESSAGE(!stats.actor_updated, "the critic step does not touch the actor");
+    CHECK_MESSAGE(agent.actor_target().parameters() == actor_target.parameters(), "the targets are only read");
+    CHECK_MESSAGE(agent.critic_target(0).nets()[0]->parameters() == t1.nets()[0]->parameters(), "the targets are only read");
   }
 }

@@ -237,7 +237,7 @@ rl_smoke(ch07_td3_2018_episode_beta RC 0 CLEAN ${scratch}/ch07_2018 FOLDER ${scr
 # (A long run opens its folder before it trains, so that it can be resumed; hence CLEAN, not ABSENT.)
 rl_smoke(ch06_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 6\\.[1-3] is not implemented yet" CLEAN ${scratch}/mine06
          COMMAND $<TARGET_FILE:ch06_ddpg_mine> --task Hopper ${short} --out ${scratch}/mine06 --quiet)
-rl_smoke(ch07_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 7\\.[123] is not implemented yet" CLEAN ${scratch}/mine07
+rl_smoke(ch07_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 7\\.[1-4] is not implemented yet" CLEAN ${scratch}/mine07
          COMMAND $<TARGET_FILE:ch07_td3_mine> --task Hopper ${short} --out ${scratch}/mine07 --quiet)
 
 # Chapter 08.

@@ -35,7 +35,8 @@ set(outside "shar")
 file(WRITE "${repo}/src/main.cpp" "// The paper is in ../${outside}ed/paper.\nint helper() { return 0; }\nint main() { return helper(); }\n")
 file(WRITE "${repo}/src/run.sh" "echo run\n")
 string(ASCII 8 backspace)
-file(WRITE "${repo}/docs/typo.md" "# Typo\n\nThe mean $${backspace}ar x$.\n")
+string(ASCII 9 tab)
+file(WRITE "${repo}/docs/typo.md" "# Typo\n\nThe mean $${backspace}ar x$.\n\nThe angle $${tab}heta$.\n")
 execute_process(COMMAND git init -q WORKING_DIRECTORY "${repo}" RESULT_VARIABLE rc)
 execute_process(COMMAND git add -A WORKING_DIRECTORY "${repo}" RESULT_VARIABLE rc2)
 if(NOT rc EQUAL 0 OR NOT rc2 EQUAL 0)
@@ -56,7 +57,8 @@ set(expected
   "README.md:21: link (docs/untracked.md): docs/untracked.md is not tracked by git"
   "README.md:22: `gone_function()`: no function gone_function is called or defined in the project's C++ sources"
   "src/main.cpp:1: names ${outside}ed/, a folder outside the repository"
-  "docs/typo.md:3: a control character (0x08) at column 11: remove it or write it as an escape")
+  "docs/typo.md:3: a control character (0x08) at column 11: remove it or write it as an escape"
+  "docs/typo.md:5: a control character (0x09) at column 12: remove it or write it as an escape")
 foreach(line IN LISTS expected)
   string(FIND "${out}" "${line}" at)
   if(at EQUAL -1)

@@ -16,14 +16,14 @@
 //           VAR= prefix are dropped first. Not checked: placeholders and globs (a word with * ? $ < >
 //           { } [ ], NN, N.k or ...), paths git ignores (build/, runs/: .gitignore) and fenced code.
 //  outside  no tracked text file names the folder `shared` + '/', which is not in the repository.
-//  control  no tracked .md or C++ file holds a control character but tab, newline and carriage
-//           return (a backspace or form feed is what "\b" or "\f" becomes in an unescaped string of
-//           the script that wrote the text); tests/ is not checked, its inputs may be bad on purpose.
+//  control  no tracked .md or C++ file holds a control character but newline and carriage return,
+//           not even a tab (a tab, backspace or form feed is what "\t", "\b" or "\f" of "\theta",
+//           "\bar" or "\frac" becomes in an unescaped string of the script that wrote the text);
+//           tests/ is not checked, its inputs may be bad on purpose.
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -426,20 +426,22 @@ struct Checker {
   }
 
   void check_control(const std::string& file, const std::string& text) {
-    const auto ends = [&](const char* ext) { return file.size() >= std::strlen(ext) && file.ends_with(ext); };
+    const auto ends = [&](const char* ext) { return file.ends_with(ext); };
     if (file.starts_with("tests/") || !(ends(".md") || ends(".cpp") || ends(".hpp"))) return;
     int line = 1, column = 1;
+    bool reported = false;  // one problem per line
     for (const char ch : text) {
       const auto c = static_cast<unsigned char>(ch);
       if (c == '\n') {
         ++line;
         column = 1;
+        reported = false;
         continue;
       }
-      if (c < 0x20 && c != '\t' && c != '\r') {
+      if (c < 0x20 && c != '\r' && !reported) {
         problems.push_back({file, line, fmt::format("a control character (0x{:02x}) at column {}: remove it or write it "
                                                     "as an escape", c, column)});
-        return;  // one line per file is enough
+        reported = true;
       }
       ++column;
     }
