@@ -16,9 +16,10 @@ using rl::nn::Matrix;
 // Eq. (4.1), the TD target of a batch: y = r + gamma (1 - terminated) max_a Q_target(s', a).
 // With Double DQN (next_q_online != nullptr) the action is chosen by the online network and valued
 // by the target network: y = r + gamma (1 - terminated) Q_target(s', argmax_a Q_online(s', a)).
-// NOTE: only `terminated` stops the bootstrap; a time-limit end (truncated) bootstraps.
-// rewards, terminated: (1 x B); next_q_target, next_q_online: (A x B); y: (1 x B).   Exercise 4.1.
-void td_target(const Matrix& rewards, const Matrix& terminated, const Matrix& next_q_target,
+// NOTE: only `terminated` stops the bootstrap; a time-limit end (`truncated`, given for that
+// lesson) bootstraps.
+// rewards, terminated, truncated: (1 x B); next_q_target, next_q_online: (A x B); y: (1 x B).   Exercise 4.1.
+void td_target(const Matrix& rewards, const Matrix& terminated, const Matrix& truncated, const Matrix& next_q_target,
                const Matrix* next_q_online, double gamma, Matrix& y);
 
 // Eq. (4.2), a linear schedule: start at t = 0, end at t >= duration, linear between. Exercise 4.2.

@@ -30,9 +30,10 @@ struct DdpgConfig {
   bool actor_through_target_critic = false;
 };
 
-// eq. (6.1): y = r + gamma (1 - terminated) next_q, column by column; all (1 x B). Exercise 6.1.
-void ddpg_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& next_q, double gamma,
-                 Matrix& y);
+// eq. (6.1): y = r + gamma (1 - terminated) next_q, column by column; all (1 x B). `truncated` is
+// given for the lesson: a time-limit end bootstraps. Exercise 6.1.
+void ddpg_target(const Matrix& rewards, const Matrix& terminated, const Matrix& truncated, const rl::nn::ConstRef& next_q,
+                 double gamma, Matrix& y);
 
 class Ddpg final : public Agent {
  public:

@@ -62,7 +62,7 @@ TrainStats Ddpg::critic_step(const rl::Batch& b) {
   // eq. (6.1): y = r + gamma (1 - terminated) Q_phi-(s', pi_theta-(s')).
   const rl::nn::MatrixMap next_a = actor_target_.forward(b.next_obs);
   const rl::nn::MatrixMap next_q = critic_target_.forward(b.next_obs, next_a);
-  ddpg_target(b.rewards, b.terminated, next_q, config_.gamma, y_);
+  ddpg_target(b.rewards, b.terminated, b.truncated, next_q, config_.gamma, y_);
   // eq. (6.2): the critic regresses onto y.
   stats.critic_loss = critic_update(critic_, critic_opt_, b.obs, b.actions, y_, &stats.q_mean);
   return stats;

@@ -33,9 +33,10 @@ struct Td3Config {
 void smoothed_target_action(const rl::nn::ConstRef& target_action, const rl::nn::ConstRef& noise, double noise_clip,
                             Matrix& out);
 
-// eq. (7.2): y = r + gamma (1 - terminated) min(q1, q2); all (1 x B). Exercise 7.2.
-void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& q1,
-                             const rl::nn::ConstRef& q2, double gamma, Matrix& y);
+// eq. (7.2): y = r + gamma (1 - terminated) min(q1, q2); all (1 x B); a time-limit end
+// (`truncated`) bootstraps. Exercise 7.2.
+void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, const Matrix& truncated,
+                             const rl::nn::ConstRef& q1, const rl::nn::ConstRef& q2, double gamma, Matrix& y);
 
 // eq. (7.3): whether critic step number `iteration` (counted from 1) also updates the actor and
 // the targets. Exercise 7.3.

@@ -9,8 +9,8 @@
 
 namespace ch06 {
 
-void ddpg_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& next_q, double gamma,
-                 Matrix& y) {
+void ddpg_target(const Matrix& rewards, const Matrix& terminated, [[maybe_unused]] const Matrix& truncated,
+                 const rl::nn::ConstRef& next_q, double gamma, Matrix& y) {
   y.resize(1, rewards.cols());
   // EXERCISE 6.1: DDPG's critic target, eq. (6.1)
   // TODO: write this part (see exercises/06_ddpg/README.md); delete the line below.

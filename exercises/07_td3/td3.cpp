@@ -15,8 +15,8 @@ void smoothed_target_action(const rl::nn::ConstRef& target_action, const rl::nn:
   rl::exercise_not_implemented("7.1", "07_td3");
 }
 
-void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& q1,
-                             const rl::nn::ConstRef& q2, double gamma, Matrix& y) {
+void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, [[maybe_unused]] const Matrix& truncated,
+                             const rl::nn::ConstRef& q1, const rl::nn::ConstRef& q2, double gamma, Matrix& y) {
   y.resize(1, rewards.cols());
   // EXERCISE 7.2: the clipped double-Q target, eq. (7.2)
   // TODO: write this part (see exercises/07_td3/README.md); delete the line below.

@@ -11,8 +11,8 @@
 
 namespace ch04 {
 
-void td_target(const Matrix& rewards, const Matrix& terminated, const Matrix& next_q_target,
-               const Matrix* next_q_online, double gamma, Matrix& y) {
+void td_target(const Matrix& rewards, const Matrix& terminated, [[maybe_unused]] const Matrix& truncated,
+               const Matrix& next_q_target, const Matrix* next_q_online, double gamma, Matrix& y) {
   const Eigen::Index batch = rewards.cols();
   y.resize(1, batch);
   const auto g = static_cast<float>(gamma);
@@ -67,7 +67,7 @@ float Dqn::train(const rl::Batch& batch, const Matrix* weights, Matrix& td_error
   // the one whose activations the backward pass uses.
   next_q_target_ = q_target_.forward(batch.next_obs);
   if (config_.double_dqn) next_q_online_ = q_.forward(batch.next_obs);
-  td_target(batch.rewards, batch.terminated, next_q_target_, config_.double_dqn ? &next_q_online_ : nullptr,
+  td_target(batch.rewards, batch.terminated, batch.truncated, next_q_target_, config_.double_dqn ? &next_q_online_ : nullptr,
             config_.gamma, y_);
 
   // Q(s, a) for the actions taken, and the loss's gradient on those entries only.

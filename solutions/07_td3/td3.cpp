@@ -17,8 +17,8 @@ void smoothed_target_action(const rl::nn::ConstRef& target_action, const rl::nn:
   // EXERCISE 7.1 END
 }
 
-void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, const rl::nn::ConstRef& q1,
-                             const rl::nn::ConstRef& q2, double gamma, Matrix& y) {
+void clipped_double_q_target(const Matrix& rewards, const Matrix& terminated, [[maybe_unused]] const Matrix& truncated,
+                             const rl::nn::ConstRef& q1, const rl::nn::ConstRef& q2, double gamma, Matrix& y) {
   y.resize(1, rewards.cols());
   // EXERCISE 7.2 BEGIN: the clipped double-Q target, eq. (7.2)
   // HINT: as DDPG's target (6.1), with the element-wise minimum of the two target critics,
@@ -52,7 +52,7 @@ ch06::TrainStats Td3::critic_step(const rl::Batch& b) {
   smoothed_target_action(target_a, noise_.leftCols(batch), config_.noise_clip, next_a_);  // (7.1)
   const rl::nn::MatrixMap q1 = critic1_target_.forward(b.next_obs, next_a_);
   const rl::nn::MatrixMap q2 = critic2_target_.forward(b.next_obs, next_a_);
-  clipped_double_q_target(b.rewards, b.terminated, q1, q2, config_.base.gamma, y_);        // (7.2)
+  clipped_double_q_target(b.rewards, b.terminated, b.truncated, q1, q2, config_.base.gamma, y_);  // (7.2)
   const float loss1 = ch06::critic_update(critic1_, critic1_opt_, b.obs, b.actions, y_, &stats.q_mean);
   const float loss2 = ch06::critic_update(critic2_, critic2_opt_, b.obs, b.actions, y_);
   stats.critic_loss = 0.5f * (loss1 + loss2);

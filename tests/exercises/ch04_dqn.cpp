@@ -16,27 +16,30 @@ TEST_SUITE("ch04") {
     // Three transitions, two actions, gamma 0.9. Column 0 ends in a true termination (no
     // bootstrap); column 1 is an ordinary step; column 2 ended by the time limit (terminated = 0,
     // so it bootstraps: the truncated flag must not enter the target).
-    Matrix rewards(1, 3), terminated(1, 3), next_q(2, 3), y;
+    Matrix rewards(1, 3), terminated(1, 3), truncated(1, 3), next_q(2, 3), y;
     rewards << 1, 1, 1;
     terminated << 1, 0, 0;
+    truncated << 0, 0, 1;
     next_q << 5, 2, 7,  //
         3, 4, 1;
-    ch04::td_target(rewards, terminated, next_q, nullptr, 0.9, y);
+    ch04::td_target(rewards, terminated, truncated, next_q, nullptr, 0.9, y);
     REQUIRE(y.cols() == 3);
-    CHECK(y(0, 0) == doctest::Approx(1.0));            // 1 + 0.9 * 0
-    CHECK(y(0, 1) == doctest::Approx(1 + 0.9 * 4));    // max(2, 4) = 4
-    CHECK(y(0, 2) == doctest::Approx(1 + 0.9 * 7));    // max(7, 1) = 7
+    CHECK_MESSAGE(y(0, 0) == doctest::Approx(1.0), "a true termination does not bootstrap: 1 + 0.9 * 0");
+    CHECK_MESSAGE(y(0, 1) == doctest::Approx(1 + 0.9 * 4), "an ordinary step: 1 + 0.9 * max(2, 4) = 4.6");
+    CHECK_MESSAGE(y(0, 2) == doctest::Approx(1 + 0.9 * 7),
+                  "a time-limit end (truncated, not terminated) bootstraps like any step: 1 + 0.9 * max(7, 1) = 7.3; "
+                  "only `terminated` may stop the bootstrap");
   }
 
   TEST_CASE("4.1 Double DQN: the online network picks the action, the target network values it") {
-    Matrix rewards(1, 2), terminated(1, 2), next_q_target(2, 2), next_q_online(2, 2), y;
+    Matrix rewards(1, 2), terminated(1, 2), truncated = Matrix::Zero(1, 2), next_q_target(2, 2), next_q_online(2, 2), y;
     rewards << 0, 0;
     terminated << 0, 0;
     next_q_target << 5, 2,  //
         3, 4;
     next_q_online << 0, 9,  // column 0 picks action 1 (0 < 1), column 1 picks action 0
         1, 8;
-    ch04::td_target(rewards, terminated, next_q_target, &next_q_online, 0.5, y);
+    ch04::td_target(rewards, terminated, truncated, next_q_target, &next_q_online, 0.5, y);
     CHECK(y(0, 0) == doctest::Approx(0.5 * 3));  // Q_target(s', 1) = 3, not the max 5
     CHECK(y(0, 1) == doctest::Approx(0.5 * 2));  // Q_target(s', 0) = 2, not the max 4
   }

@@ -83,16 +83,19 @@ TEST_SUITE("ch06") {
   TEST_CASE("6.1 DDPG target: terminal mask, bootstrapping through truncation") {
     // Three transitions, gamma 0.9: column 0 terminated (no bootstrap), 1 ordinary, 2 ended by the
     // time limit (terminated = 0: it bootstraps).
-    Matrix r(1, 3), term(1, 3), next_q(1, 3), y;
+    Matrix r(1, 3), term(1, 3), trunc(1, 3), next_q(1, 3), y;
     r << 1, -2, 0.5f;
     term << 1, 0, 0;
+    trunc << 0, 0, 1;
     next_q << 10, 4, -3;
-    ch06::ddpg_target(r, term, next_q, 0.9, y);
+    ch06::ddpg_target(r, term, trunc, next_q, 0.9, y);
     REQUIRE(y.cols() == 3);
-    CHECK(y(0, 0) == doctest::Approx(1.0));             // 1 + 0.9 * 0
-    CHECK(y(0, 1) == doctest::Approx(-2 + 0.9 * 4));    // 1.6
-    CHECK(y(0, 2) == doctest::Approx(0.5 - 0.9 * 3));   // -2.2
-    ch06::ddpg_target(r, term, next_q, 0.0, y);
+    CHECK_MESSAGE(y(0, 0) == doctest::Approx(1.0), "a true termination does not bootstrap: 1 + 0.9 * 0");
+    CHECK_MESSAGE(y(0, 1) == doctest::Approx(-2 + 0.9 * 4), "an ordinary step: -2 + 0.9 * 4 = 1.6");
+    CHECK_MESSAGE(y(0, 2) == doctest::Approx(0.5 - 0.9 * 3),
+                  "a time-limit end (truncated, not terminated) bootstraps: 0.5 + 0.9 * (-3) = -2.2; only `terminated` "
+                  "may stop the bootstrap");
+    ch06::ddpg_target(r, term, trunc, next_q, 0.0, y);
     CHECK(y(0, 1) == doctest::Approx(-2.0));            // gamma 0: the reward alone
   }
 

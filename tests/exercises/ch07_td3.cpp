@@ -42,17 +42,19 @@ TEST_SUITE("ch07") {
   }
 
   TEST_CASE("7.2 clipped double-Q target: the smaller critic, the terminal mask") {
-    Matrix r(1, 4), term(1, 4), q1(1, 4), q2(1, 4), y;
+    Matrix r(1, 4), term(1, 4), trunc(1, 4), q1(1, 4), q2(1, 4), y;
     r << 1, 1, 0, -1;
     term << 0, 0, 1, 0;
+    trunc << 0, 0, 0, 1;
     q1 << 5, 2, 100, -3;
     q2 << 3, 4, 50, -7;
-    ch07::clipped_double_q_target(r, term, q1, q2, 0.5, y);
+    ch07::clipped_double_q_target(r, term, trunc, q1, q2, 0.5, y);
     REQUIRE(y.cols() == 4);
-    CHECK(y(0, 0) == doctest::Approx(1 + 0.5 * 3));    // min(5, 3)
-    CHECK(y(0, 1) == doctest::Approx(1 + 0.5 * 2));    // min(2, 4)
-    CHECK(y(0, 2) == doctest::Approx(0.0));            // terminated: no bootstrap
-    CHECK(y(0, 3) == doctest::Approx(-1 + 0.5 * -7));  // min(-3, -7): the pessimistic one
+    CHECK_MESSAGE(y(0, 0) == doctest::Approx(1 + 0.5 * 3), "the smaller target critic: 1 + 0.5 * min(5, 3) = 2.5");
+    CHECK_MESSAGE(y(0, 1) == doctest::Approx(1 + 0.5 * 2), "the smaller target critic: 1 + 0.5 * min(2, 4) = 2");
+    CHECK_MESSAGE(y(0, 2) == doctest::Approx(0.0), "a true termination does not bootstrap: 0 + 0.5 * 0");
+    CHECK_MESSAGE(y(0, 3) == doctest::Approx(-1 + 0.5 * -7),
+                  "a time-limit end (truncated) bootstraps, on the pessimistic critic: -1 + 0.5 * min(-3, -7) = -4.5");
   }
 
   TEST_CASE("7.3 delayed updates: every d-th critic step") {
