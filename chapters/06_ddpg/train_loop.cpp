@@ -49,13 +49,14 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
       ->check(rl::at_least(0));
   cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity (first in, first out)")->check(rl::in_range(1, 1e8));
   cli.setting("--batch-size", cfg.batch_size, "transitions per gradient step")->check(rl::in_range(1, 65536));
-  cli.setting("--exploration", cfg.exploration, "exploration noise: gaussian, N(0, exploration_noise^2); or ou, Ornstein-Uhlenbeck")->check(rl::one_of({"gaussian", "ou"}));
+  cli.choice("--exploration", cfg.exploration, {{"gaussian", Exploration::kGaussian}, {"ou", Exploration::kOu}},
+             "exploration noise: gaussian, N(0, exploration_noise^2); or ou, Ornstein-Uhlenbeck");
   cli.setting("--exploration-noise", cfg.exploration_noise, "sigma of the exploration noise ([-1, 1] units)")
       ->check(rl::in_range(0, 10));
   cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion (original DDPG)")->check(rl::in_range(0, 1));
   cli.setting("--ou-sigma", cfg.ou_sigma, "Ornstein-Uhlenbeck noise scale (original DDPG)")->check(rl::in_range(0, 10));
-  cli.setting("--train-schedule", cfg.train_schedule, "step: one update per environment step; episode: as many updates as the episode had steps, at its end")
-      ->check(rl::one_of({"step", "episode"}));
+  cli.choice("--train-schedule", cfg.train_schedule, {{"step", TrainSchedule::kStep}, {"episode", TrainSchedule::kEpisode}},
+             "step: one update per environment step; episode: as many updates as the episode had steps, at its end");
   cli.flag_setting("--timeout-terminal", cfg.timeout_terminal,
                    "store time-limit ends as terminal (errata 9); the default bootstraps through them");
   cli.flag_setting("--contact-forces", cfg.contact_forces, "Ant: compute cfrc_ext with mj_rnePostConstraint, as v2 on MuJoCo 1.50 did (chapter 05)");
@@ -357,7 +358,7 @@ void Loop::act() {
   const rl::nn::MatrixMap pi = behaviour.forward(obs_column_);
   for (int i = 0; i < act_dim_; ++i) {
     auto& n = s_.ou[static_cast<std::size_t>(i)];
-    if (cfg_.exploration == "ou") n += -cfg_.ou_theta * n + cfg_.ou_sigma * rng_.exploration.normal();
+    if (cfg_.exploration == Exploration::kOu) n += -cfg_.ou_theta * n + cfg_.ou_sigma * rng_.exploration.normal();
     else n = cfg_.exploration_noise * rng_.exploration.normal();
     action_[static_cast<std::size_t>(i)] = std::clamp(pi(i, 0) + static_cast<float>(n), -1.0f, 1.0f);
   }
@@ -408,7 +409,7 @@ void Loop::end_episode(const rl::StepResult& r) {
                       : hooks_.collect_every_step  ? "mixed"
                       : (s_.collecting_with_target ? "target" : "online");
   episodes_.row(s_.step, s_.episode, actor, s_.episode_return, s_.episode_length, int(r.terminated));
-  if (cfg_.train_schedule == "episode" && s_.step > cfg_.learning_starts) learn(s_.episode_length);
+  if (cfg_.train_schedule == TrainSchedule::kEpisode && s_.step > cfg_.learning_starts) learn(s_.episode_length);
   ++s_.episode;
   s_.episode_return = 0;
   s_.episode_length = 0;
@@ -537,7 +538,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     loop.act();                                                                            // (act)
     const rl::StepResult r = loop.step();                                                  // (step)
     loop.store(r);                                                                         // (store)
-    if (cfg.train_schedule == "step" && loop.state().step > cfg.learning_starts) loop.learn(1);  // (learn)
+    if (cfg.train_schedule == TrainSchedule::kStep && loop.state().step > cfg.learning_starts) loop.learn(1);  // (learn)
     if (r.terminated || r.truncated) loop.end_episode(r);  // with train_schedule = episode, its updates
     if (loop.evaluation_due() && cfg.check_finite && loop.diverged().empty()) loop.check_actors();  // (evaluate)
     if (loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // a diverged actor is not evaluated

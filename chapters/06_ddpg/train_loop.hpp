@@ -37,6 +37,10 @@
 
 namespace ch06 {
 
+// The choices of two settings, parsed once from their names (add_loop_settings).
+enum class Exploration { kGaussian, kOu };
+enum class TrainSchedule { kStep, kEpisode };
+
 // The loop's settings. Each one's documentation is its --help text, in add_loop_settings
 // (train_loop.cpp): one doc per setting.
 struct LoopConfig {
@@ -46,11 +50,11 @@ struct LoopConfig {
   std::int64_t learning_starts = 10000;
   std::int64_t buffer_size = 1000000;
   int batch_size = 256;
-  std::string exploration = "gaussian";
+  Exploration exploration = Exploration::kGaussian;
   double exploration_noise = 0.1;
   double ou_theta = 0.15;
   double ou_sigma = 0.2;
-  std::string train_schedule = "step";
+  TrainSchedule train_schedule = TrainSchedule::kStep;
   bool timeout_terminal = false;
   bool contact_forces = true;
   std::int64_t eval_freq = 5000;

@@ -18,6 +18,9 @@ namespace ch07 {
 
 using ch06::Matrix;
 
+// The target smoothing noise of (7.1): TD3's clipped Gaussian, or the C-TD3 code's scaled Beta(4, 4).
+enum class TargetNoise { kGaussian, kBeta };
+
 // TD3's settings on top of DDPG's. Each one's documentation is its --help text, in add_td3_settings
 // (07_td3/settings.hpp): one doc per setting.
 struct Td3Config {
@@ -25,7 +28,7 @@ struct Td3Config {
   double policy_noise = 0.2;
   double noise_clip = 0.5;
   int policy_frequency = 2;
-  std::string target_noise = "gaussian";
+  TargetNoise target_noise = TargetNoise::kGaussian;
 };
 
 // eq. (7.1): out = clip(target_action + clip(noise, -noise_clip, noise_clip), -1, 1); all (act x B).

@@ -38,7 +38,7 @@ Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, rl::Rng& init_rng, r
 
 void Td3::draw_target_noise(Eigen::Index rows, Eigen::Index cols) {
   auto noise = rl::nn::columns(noise_, rows, cols);
-  if (config_.target_noise == "beta") {
+  if (config_.target_noise == TargetNoise::kBeta) {
     // The C-TD3 authors' code: (2 Beta(4, 4) - 1) * noise_clip, bounded in (-c, c) (std c/3).
     for (Eigen::Index i = 0; i < noise.size(); ++i)
       noise(i) = static_cast<float>((2.0 * beta_integer(noise_rng_, 4, 4) - 1.0) * config_.noise_clip);

@@ -33,9 +33,10 @@ void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons) {
   cli.setting("--trust-region", cons.trust_region,
               "lambda of the trust-region term lambda * ||pi(s) - pi_target(s)||^2 in the actor loss (9.7)")
       ->check(rl::in_range(0, 1e6));
-  cli.setting("--collect", cons.collect,
-              "which actor collects data: alternate (per episode), alternate-step, online or target")
-      ->check(rl::one_of({"alternate", "alternate-step", "online", "target"}));
+  cli.choice("--collect", cons.collect,
+             {{"alternate", Collect::kAlternate}, {"alternate-step", Collect::kAlternateStep}, {"online", Collect::kOnline},
+              {"target", Collect::kTarget}},
+             "which actor collects data: alternate (per episode), alternate-step, online or target");
   cli.flag_setting("--swap-critic", cons.swap_critic, "also hard-copy the critics into their targets on a swap");
   cli.flag_setting("--escape-on-tie", cons.escape_on_tie,
                    "escape on schedule even when both actors scored the same return on every test episode (off: such a "
@@ -106,11 +107,11 @@ void ConservativeRule::after_evaluation(std::int64_t step, const std::vector<rl:
 
 ch06::LoopHooks ConservativeRule::hooks() {
   ch06::LoopHooks h;
-  if (config_.collect != "online") {
-    h.collect_every_step = config_.collect == "alternate-step";
-    const std::string mode = config_.collect;
+  if (config_.collect != Collect::kOnline) {
+    h.collect_every_step = config_.collect == Collect::kAlternateStep;
+    const Collect mode = config_.collect;
     // The authors' code starts with the target actor and alternates at every reset.
-    h.collect_with_target = [mode](std::int64_t n) { return mode == "target" || n % 2 == 0; };
+    h.collect_with_target = [mode](std::int64_t n) { return mode == Collect::kTarget || n % 2 == 0; };
   }
   h.train = [this](const rl::Batch& b) { return train(b); };
   h.after_evaluation = [this](std::int64_t step, const std::vector<rl::EpisodeResult>& online,

@@ -21,6 +21,10 @@
 
 namespace ch09 {
 
+// Which actor plays the training episodes (--collect): the two in turn, one episode each or one
+// step each, or one of them always.
+enum class Collect { kAlternate, kAlternateStep, kOnline, kTarget };
+
 // Chapter 09's settings. Each one's documentation is its --help text, in add_conservative_settings
 // (one doc per setting; the values the paper and the authors' code use are in the README).
 struct ConservativeConfig {
@@ -30,7 +34,7 @@ struct ConservativeConfig {
   std::int64_t max_steps_without_swap = 20000;
   double param_noise = 0.01;
   double trust_region = 0.0;
-  std::string collect = "alternate";
+  Collect collect = Collect::kAlternate;
   bool swap_critic = false;
   bool escape_on_tie = true;
 };

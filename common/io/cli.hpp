@@ -13,10 +13,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -112,6 +115,35 @@ class Cli {
   }
   // A boolean setting given as --name or --no-name.
   CLI::Option* flag_setting(const std::string& flag, bool& value, const std::string& help);
+  // A setting that takes one of the names in `names`, bound to the enum `value`: the name is parsed
+  // here, once, and the program compares enums. --help, config.toml, config.json, presets and
+  // --config use the names; any other text is a one-line error that lists them.
+  template <class E>
+  CLI::Option* choice(const std::string& flag, E& value, const std::vector<std::pair<std::string, E>>& names,
+                      const std::string& help) {
+    auto name_of = [names](E e) {
+      for (const auto& [n, x] : names)
+        if (x == e) return n;
+      throw std::logic_error("a choice setting without a name for its value");
+    };
+    auto value_of = [names](const std::string& text) {
+      for (const auto& [n, x] : names)
+        if (n == text) return x;
+      throw std::logic_error("a choice setting given an unchecked name: " + text);
+    };
+    std::vector<std::string> allowed;
+    for (const auto& nx : names) allowed.push_back(nx.first);
+    std::string& text = choice_texts_.emplace_back(name_of(value));  // what CLI11 parses into
+    CLI::Option* opt = app_.add_option(flag, text, help)->capture_default_str()->check(one_of(allowed));
+    opt->each([&value, value_of](const std::string& t) { value = value_of(t); });
+    add_record(flag, opt, [&value, name_of] { return toml_value(name_of(value)); },
+               [&value, name_of] { return nlohmann::json(name_of(value)); },
+               [&value, &text, value_of](const nlohmann::json& j) {
+                 text = j.get<std::string>();
+                 value = value_of(text);
+               });
+    return opt;
+  }
 
   // --preset NAME, bound to `name` (its default), choosing among `table`: register it before the
   // settings the presets name. parse() applies the chosen preset's settings as defaults, whether
@@ -165,6 +197,7 @@ class Cli {
   std::string program_;
   CLI::App app_;
   std::vector<Record> records_;
+  std::deque<std::string> choice_texts_;  // the text of each choice setting (stable addresses)
   RunOptions run_;
   std::filesystem::path config_file_;
   bool has_run_options_ = false;
