@@ -7,21 +7,9 @@
 
 #include "07_td3/td3.hpp"
 #include "nn/params.hpp"
+#include "../random_batch.hpp"
 
 using ch07::Matrix;
-
-namespace {
-rl::Batch random_batch(int obs, int act, int n, rl::Rng& rng) {
-  rl::Batch b;
-  b.obs = rl::nn::uniform_matrix(obs, n, rng, -1, 1);
-  b.actions = rl::nn::uniform_matrix(act, n, rng, -1, 1);
-  b.rewards = rl::nn::uniform_matrix(1, n, rng, -1, 1);
-  b.next_obs = rl::nn::uniform_matrix(obs, n, rng, -1, 1);
-  b.terminated = Matrix::Zero(1, n);
-  b.truncated = Matrix::Zero(1, n);
-  return b;
-}
-}  // namespace
 
 TEST_SUITE("ch07") {
   TEST_CASE("7.1 smoothed target action: clip the noise, add, clip to the action bounds") {
@@ -74,7 +62,7 @@ TEST_SUITE("ch07") {
     cfg.base.hidden = {8, 8};
     ch07::Td3 agent(3, 2, cfg, init, rl::Rng(2));
     rl::Rng rng(3);
-    const rl::Batch b = random_batch(3, 2, 16, rng);
+    const rl::Batch b = rl_test::random_batch(3, 2, 16, rng);
     for (int step = 1; step <= 6; ++step) {
       CAPTURE(step);
       const Eigen::VectorXf actor = agent.actor().parameters(), target = agent.actor_target().parameters();
@@ -100,7 +88,7 @@ TEST_SUITE("ch07") {
     ch07::Td3 agent(3, 1, cfg, init, rl::Rng(6));
     ch06::hard_copy(agent.critic(1), agent.critic(0));
     rl::Rng rng(7);
-    agent.train(random_batch(3, 1, 8, rng));
+    agent.train(rl_test::random_batch(3, 1, 8, rng));
     CHECK(agent.critic(1).nets()[0]->parameters() == agent.critic(0).nets()[0]->parameters());
   }
 
@@ -111,7 +99,7 @@ TEST_SUITE("ch07") {
     cfg.policy_noise = 0;  // no smoothing noise: a' = clip(pi_theta-(s'), -1, 1), which the test can compute
     ch07::Td3 agent(3, 2, cfg, init, rl::Rng(10));
     rl::Rng rng(11);
-    rl::Batch b = random_batch(3, 2, 6, rng);
+    rl::Batch b = rl_test::random_batch(3, 2, 6, rng);
     b.terminated(0, 1) = 1;  // one true end: no bootstrap there
     // The same step from chapter 06's pieces, on copies taken before it.
     rl::nn::Mlp actor_target(agent.actor_target());

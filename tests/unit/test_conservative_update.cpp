@@ -9,6 +9,7 @@
 #include "07_td3/td3.hpp"
 #include "09_conservative_td3/conservative.hpp"
 #include "nn/params.hpp"
+#include "../random_batch.hpp"
 
 using ch06::Matrix;
 
@@ -43,16 +44,6 @@ double trust_region_loss(const rl::nn::Mlp& actor, const Eigen::VectorXd& theta,
   return -q.sum() / b + lambda * (a - anchor_a).squaredNorm() / b;
 }
 
-rl::Batch random_batch(int obs, int act, int n, rl::Rng& rng) {
-  rl::Batch b;
-  b.obs = rl::nn::uniform_matrix(obs, n, rng, -1, 1);
-  b.actions = rl::nn::uniform_matrix(act, n, rng, -1, 1);
-  b.rewards = rl::nn::uniform_matrix(1, n, rng, -1, 1);
-  b.next_obs = rl::nn::uniform_matrix(obs, n, rng, -1, 1);
-  b.terminated = Matrix::Zero(1, n);
-  b.truncated = Matrix::Zero(1, n);
-  return b;
-}
 
 bool same(const rl::nn::Mlp& x, const rl::nn::Mlp& y) { return x.parameters() == y.parameters(); }
 
@@ -125,7 +116,7 @@ TEST_SUITE("conservative_update") {
     REQUIRE(hooks.train);
     rl::Rng data(5);
     for (int k = 0; k < 6; ++k) {  // the warm-up: TD3's step, bit for bit (Polyak on the target actor)
-      const rl::Batch b = random_batch(3, 2, 16, data);
+      const rl::Batch b = rl_test::random_batch(3, 2, 16, data);
       const ch06::TrainStats x = base.train(b), y = hooks.train(b);
       CHECK(x.critic_loss == y.critic_loss);
       CHECK(x.actor_updated == y.actor_updated);
@@ -138,7 +129,7 @@ TEST_SUITE("conservative_update") {
     hooks.after_evaluation(100, low, high);
     const rl::nn::Mlp target_before(conservative.actor_target());
     const rl::nn::Mlp critic_target_before(*conservative.critic_target(0).nets()[0]);
-    for (int k = 0; k < 6; ++k) hooks.train(random_batch(3, 2, 16, data));
+    for (int k = 0; k < 6; ++k) hooks.train(rl_test::random_batch(3, 2, 16, data));
     CHECK_MESSAGE(same(conservative.actor_target(), target_before), "(9.5): after the first test the target actor is "
                                                                     "not averaged; only a swap changes it");
     CHECK_MESSAGE(!same(*conservative.critic_target(0).nets()[0], critic_target_before),
