@@ -13,4 +13,4 @@ f = data."/ch01_vi/vi.csv"
 plot f using "iteration":"error" with lines lw 2 title "||v_k - v*||_{/Symbol \245}", \
      f using "iteration":"bound" with lines dt 2 title "{/Symbol g}^k ||v_0 - v*|| (eq. 1.5)", \
      f using "iteration":"paper_bound" with lines dt 3 title "{/Symbol g}^k r_{max} / (1 - {/Symbol g}) (paper)", \
-     f using "iteration":"delta" with lines lt 3 title "||v_k - v_{k-1}|| (the stopping test)"
+     f using "iteration":"delta" with lines lt 4 title "||v_k - v_{k-1}|| (the stopping test)"

@@ -13,5 +13,5 @@ set yrange [1:3e5]
 f = data."/ch02_pi/gamma_sweep.csv"
 plot f using (1/(1-column("gamma"))):"vi_iterations" with linespoints pt 7 title "Value Iteration: backups", \
      f using (1/(1-column("gamma"))):"pi_iterations" with linespoints pt 5 title "Policy Iteration (exact evaluation): policy evaluations", \
-     f using (1/(1-column("gamma"))):"pi_iterative_iterations" with linespoints pt 4 dt 2 title "Policy Iteration (iterative evaluation): policy evaluations", \
+     f using (1/(1-column("gamma"))):"pi_iterative_iterations" with linespoints pt 4 ps 2 dt 2 title "Policy Iteration (iterative evaluation): policy evaluations (large squares)", \
      f using (1/(1-column("gamma"))):"pi_sweeps" with linespoints pt 9 title "Policy Iteration (iterative evaluation): evaluation sweeps"

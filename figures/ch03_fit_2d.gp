@@ -16,7 +16,10 @@ set title "target sin({/Symbol p}x) cos({/Symbol p}y)"
 plot f using "x":"y":"target" with image
 set title "network"
 plot f using "x":"y":"prediction" with image
-set title "network - target"
-set cbrange [-0.1:0.1]
+# The difference's colour scale: symmetric, from the data, rounded up to 0.05, so no point saturates.
+stats f using (abs(column("prediction") - column("target"))) nooutput
+m = ceil(STATS_max * 20) / 20.0
+set title sprintf("network - target (scale {/Symbol \261}%.2f)", m)
+set cbrange [-m:m]
 plot f using "x":"y":(column("prediction") - column("target")) with image
 unset multiplot
