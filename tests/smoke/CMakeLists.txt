@@ -395,9 +395,13 @@ rl_smoke(ch10_power_bad_seeds RC 2 ONE_LINE STDERR_REGEX "--seeds: Value 1 not i
 add_test(NAME smoke_committed_configs_accepted
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/smoke/configs_accepted.sh $<TARGET_FILE_DIR:ch07_td3> ${CMAKE_SOURCE_DIR}/figures/data)
 set_tests_properties(smoke_committed_configs_accepted PROPERTIES LABELS "smoke")
+# Every flag of every chapter executable's --help is in docs/interfaces.md's tables, and no other.
+add_test(NAME smoke_flags_documented
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/smoke/flags_documented.sh $<TARGET_FILE_DIR:ch07_td3> ${CMAKE_SOURCE_DIR})
+set_tests_properties(smoke_flags_documented PROPERTIES LABELS "smoke")
 # The committed here-scale sweeps (issue #11): their results/ are what collect makes of their runs.
 add_test(NAME smoke_ch10_committed_results_here
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${CMAKE_SOURCE_DIR}/figures/data/ch10 here figure3 figure4)
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${CMAKE_SOURCE_DIR}/figures/data/ch10 here figure3 figure4 warmup)
 set_tests_properties(smoke_ch10_committed_results_here PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME smoke_ch10_slurm_same_results
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_ch10_slurm.sh ${ch10} ${scratch}/ch10_slurm
