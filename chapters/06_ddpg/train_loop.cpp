@@ -80,6 +80,9 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
       ->check(rl::at_least(1));
   cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
+  cli.setting("--save-actors-at", cfg.save_actors_at,
+              "environment steps at which to keep both actors, in actors/step_<N>/ (actor.bin, actor_target.bin)")
+      ->check(rl::in_range(1, 1e9));
   cli.flag_setting("--check-finite", cfg.check_finite,
                    "end the run as diverged (exit 4) at a NaN or infinity in an observation, a critic loss or an actor");
 }
@@ -223,6 +226,9 @@ class Loop {
   bool budget_left() const { return s_.step + (cfg_.eval_in_budget ? s_.eval_steps : 0) < cfg_.total_timesteps; }
   bool evaluation_due() const { return s_.step % cfg_.eval_freq == 0; }
   bool checkpoint_due() const { return s_.step % cfg_.checkpoint_freq == 0 && budget_left(); }
+  bool keep_due() const {
+    return std::find(cfg_.save_actors_at.begin(), cfg_.save_actors_at.end(), s_.step) != cfg_.save_actors_at.end();
+  }
 
   bool resume();
   void start_episode();
@@ -234,6 +240,7 @@ class Loop {
   void check_actors();
   void evaluate();
   void write_checkpoint();
+  void keep_actors() const;
   void finish(const std::string& algo);
 
  private:
@@ -491,6 +498,15 @@ void Loop::write_checkpoint() {
   save_outputs(folder_.path());  // the results so far, for plots of a run in progress
 }
 
+// (keep): both actors as they are now, in the network file format, to watch or evaluate later. Each
+// file is written atomically, so a resumed run that passes the step again writes the same bytes.
+void Loop::keep_actors() const {
+  const fs::path dir = folder_.file("actors") / fmt::format("step_{}", s_.step);
+  fs::create_directories(dir);
+  rl::nn::save_tensors(dir / "actor.bin", rl::nn::network_tensors(agent_.actor(), "actor."));
+  rl::nn::save_tensors(dir / "actor_target.bin", rl::nn::network_tensors(agent_.actor_target(), "actor_target."));
+}
+
 // The outputs, summary.json (last: it marks the run complete) and the final actors.
 void Loop::finish(const std::string& algo) {
   if (term_in_final_write()) std::raise(SIGTERM);  // the run is done: a stop now changes nothing
@@ -544,6 +560,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     if (loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // a diverged actor is not evaluated
     progress.update(static_cast<std::uint64_t>(loop.state().step), loop.state().last_online_mean);
     if (!loop.diverged().empty()) break;  // the checkpoints before it are kept; none is written after it
+    if (loop.keep_due()) loop.keep_actors();                                               // (keep)
     if (loop.checkpoint_due()) loop.write_checkpoint();                                    // (checkpoint)
     if (stop.requested() && loop.budget_left()) {
       loop.write_checkpoint();

@@ -10,6 +10,7 @@
 //     every eval_freq steps: eval_episodes deterministic episodes of the online   (evaluate)
 //       actor and of the target actor, on their own task copies and streams
 //     every checkpoint_freq steps: save everything needed to continue bit for bit (checkpoint)
+//     at each step of save_actors_at: both actors, to watch them later                (keep)
 //     on SIGTERM or SIGINT: a checkpoint, then exit code 5 (rl::kExitStopped)
 //
 // With report_episodes > eval_episodes, each evaluation runs report_episodes episodes per actor
@@ -69,6 +70,7 @@ struct LoopConfig {
   int log_losses_every = 1000;
   std::string backend = rl::nn::kDefaultBackend;
   bool check_finite = true;
+  std::vector<std::int64_t> save_actors_at;
 };
 
 // The replay buffer's capacity: buffer_size, or fewer if the run cannot store that many: its

@@ -258,7 +258,11 @@ void Cli::check_resume(const std::filesystem::path& saved_path) const {
 
 std::string Cli::settings_toml() const {
   std::string text;
-  for (const auto& r : records_) text += r.key + " = " + r.toml() + "\n";
+  for (const auto& r : records_) {
+    const std::string value = r.toml();
+    if (value == "[]") continue;  // an empty list is left out: read back, its default is the same empty list
+    text += r.key + " = " + value + "\n";
+  }
   return text;
 }
 

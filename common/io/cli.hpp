@@ -158,7 +158,7 @@ class Cli {
   // loaded; a flag given on the command line that contradicts them is an error.
   void parse(int argc, const char* const* argv);
 
-  std::string settings_toml() const;     // every setting, one `name = value` line each
+  std::string settings_toml() const;     // every setting, one `name = value` line each (an empty list: none)
   nlohmann::json settings_json() const;  // every setting, typed
 
  private:

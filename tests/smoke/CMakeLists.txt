@@ -231,6 +231,10 @@ rl_smoke(ch07_unchecked_nan_runs_on RC 0 CLEAN ${poisoned}_unchecked FOLDER ${po
                  --no-check-finite --out ${poisoned}_unchecked --quiet)
 rl_smoke(ch06_ddpg_original RC 0 CLEAN ${scratch}/ch06_original FOLDER ${scratch}/ch06_original FILES summary.json
          COMMAND $<TARGET_FILE:ch06_ddpg> --preset ddpg-original --task InvertedPendulum ${short} --out ${scratch}/ch06_original --quiet)
+# --save-actors-at keeps both actors at the steps it names, in the network file format.
+rl_smoke(ch07_save_actors_at RC 0 CLEAN ${scratch}/ch07_keep FOLDER ${scratch}/ch07_keep
+         FILES actors/step_700/actor.bin actors/step_700/actor_target.bin actors/step_1500/actor.bin summary.json
+         COMMAND $<TARGET_FILE:ch07_td3> --task InvertedPendulum ${short} --save-actors-at 700,1500 --out ${scratch}/ch07_keep --quiet)
 rl_smoke(ch07_td3_2018_episode_beta RC 0 CLEAN ${scratch}/ch07_2018 FOLDER ${scratch}/ch07_2018 FILES summary.json
          COMMAND $<TARGET_FILE:ch07_td3> --preset td3-2018 --train-schedule episode --target-noise beta --task InvertedPendulum
                  ${short} --out ${scratch}/ch07_2018 --quiet)
