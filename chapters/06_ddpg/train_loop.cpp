@@ -404,7 +404,7 @@ void Loop::learn(std::int64_t iterations) {
     if (cfg_.check_finite && !std::isfinite(stats.critic_loss))
       diverged_ = fmt::format("the critic loss is {} at gradient step {} (environment step {})", stats.critic_loss,
                               agent_.iterations(), s_.step);
-    if (stats.actor_updated) s_.last_actor_loss = stats.actor_loss;
+    if (stats.actor_updated) s_.last_actor_loss = static_cast<double>(stats.actor_loss);
     if (agent_.iterations() % cfg_.log_losses_every == 0)
       losses_.row(s_.step, stats.critic_loss, s_.last_actor_loss, stats.q_mean, agent_.iterations());
   }
