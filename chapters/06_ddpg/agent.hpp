@@ -35,6 +35,10 @@ struct CriticPair {
 
 class Agent {
  public:
+  Agent() = default;
+  // Not copyable: an agent's critics() point at its own networks, which a copy would still name.
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
   virtual ~Agent() = default;
   virtual rl::nn::Mlp& actor() = 0;         // pi_theta: obs -> action in [-1, 1]
   virtual rl::nn::Mlp& actor_target() = 0;  // pi_theta-
