@@ -1,4 +1,4 @@
-# Tools: the exercise generator (exgen) and the learner's checker (check).
+# Tools: the exercise generator (exgen), the learner's checker (check), the task inspector, play.
 add_library(rl_exercise_markers STATIC exercises/markers.cpp)
 target_include_directories(rl_exercise_markers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rl_exercise_markers PUBLIC rl_common)
@@ -29,3 +29,11 @@ target_link_libraries(check_listings PRIVATE rl_warnings)
 # paths outside the repository (tests/CMakeLists.txt runs it on the source tree).
 add_executable(check_references listings/check_references.cpp)
 target_link_libraries(check_references PRIVATE rl_common)
+
+# Watching agents: a saved actor rendered offscreen (MuJoCo's renderer on OSMesa) to MP4 and GIF
+# with ffmpeg. MuJoCo finds OpenGL at run time; linking OSMesa is what gives it a context.
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+add_executable(play play/play.cpp)
+target_include_directories(play PRIVATE ${OSMESA_INCLUDE_DIR})
+target_link_libraries(play PRIVATE solutions_03_neural_networks solutions_05_mujoco_tasks mujoco::mujoco ${OSMESA_LIBRARY})

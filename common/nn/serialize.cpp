@@ -2,7 +2,9 @@
 #include "nn/serialize.hpp"
 
 #include <bit>
+#include <algorithm>
 #include <cstring>
+#include <regex>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -102,7 +104,41 @@ namespace {
 const char* activation_name(Activation a) {
   return a == Activation::kRelu ? "relu" : a == Activation::kTanh ? "tanh" : "identity";
 }
+
+// The name network_tensors gives: "<prefix>params[<sizes>; <hidden>, <output>]".
+SavedNetwork network_from_name(const std::string& name, const Reader& r) {
+  static const std::regex form(R"(^(.*)params\[([0-9]+(?:-[0-9]+)+); (relu|tanh|identity), (relu|tanh|identity)\]$)");
+  std::smatch m;
+  if (!std::regex_match(name, m, form))
+    r.fail(fmt::format("tensor '{}' is not a network's parameters (<prefix>params[<sizes>; <hidden>, <output>])", name));
+  auto activation = [](const std::string& a) {
+    return a == "relu" ? Activation::kRelu : a == "tanh" ? Activation::kTanh : Activation::kIdentity;
+  };
+  std::vector<int> sizes;
+  const std::string list = m[2];
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t end = std::min(list.find('-', start), list.size());
+    const std::string size = list.substr(start, end - start);
+    if (size.size() > 6 || std::stoi(size) < 1) r.fail(fmt::format("tensor '{}' has a layer size outside 1..999999", name));
+    sizes.push_back(std::stoi(size));
+    start = end + 1;
+  }
+  return {m[1], Mlp(sizes, activation(m[3]), activation(m[4]))};
+}
 }  // namespace
+
+SavedNetwork load_network(const std::filesystem::path& path) {
+  const std::string bytes = read_file(path);
+  Reader r(bytes, path);
+  if (bytes.size() < sizeof kMagic + 16 || std::memcmp(bytes.data(), kMagic, 7) != 0) r.fail("not a tensor file");
+  r.take(sizeof kMagic, "the magic");
+  if (const std::uint64_t count = r.u64("the tensor count"); count != 1)
+    r.fail(fmt::format("holds {} tensors; a network file holds 1", count));
+  const std::uint64_t name_length = r.u64("a name length");
+  SavedNetwork saved = network_from_name(std::string(r.take(name_length, "a name"), name_length), r);
+  load_tensors(path, network_tensors(saved.net, saved.prefix));  // checks the rest: version, shape, checksum
+  return saved;
+}
 
 std::vector<NamedTensor> network_tensors(Mlp& net, const std::string& prefix) {
   // The architecture is part of the name, so a file from another network is refused by name,

@@ -46,4 +46,13 @@ void load_tensors(const std::filesystem::path& path, const std::vector<NamedTens
 std::vector<NamedTensor> network_tensors(Mlp& net, const std::string& prefix);
 std::vector<NamedTensor> optimizer_tensors(Adam& adam, const std::string& prefix);
 
+// A file that holds one network's tensors, as save_tensors(path, network_tensors(net, prefix))
+// writes it (a run's actor.bin), read back without knowing the network in advance: the
+// architecture comes from the tensor's name. Throws UsageError naming the file and the problem.
+struct SavedNetwork {
+  std::string prefix;  // "actor.", "actor_target.", ...
+  Mlp net;
+};
+SavedNetwork load_network(const std::filesystem::path& path);
+
 }  // namespace rl::nn

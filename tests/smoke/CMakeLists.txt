@@ -415,3 +415,7 @@ set_tests_properties(smoke_ch10_slurm_same_results PROPERTIES LABELS "smoke" SKI
                      DEPENDS smoke_ch10_figure3_smoke RESOURCE_LOCK slurm)
 add_test(NAME smoke_slurm_cluster COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_cluster.sh ${scratch}/slurm_cluster)
 set_tests_properties(smoke_slurm_cluster PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK slurm)
+
+# play renders a few frames of saved actors and of a random policy on every task (OSMesa, ffmpeg).
+add_test(NAME smoke_play COMMAND bash ${CMAKE_SOURCE_DIR}/tests/smoke/play.sh $<TARGET_FILE_DIR:play> ${scratch}/play)
+set_tests_properties(smoke_play PROPERTIES LABELS "smoke")

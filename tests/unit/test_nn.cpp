@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "nn/adam.hpp"
 #include "nn/gradcheck.hpp"
@@ -219,6 +220,41 @@ TEST_SUITE("nn") {
     refused(good, same_count, "3-8-1");
     rl::nn::Mlp tanh_out({3, 8, 1}, rl::nn::Activation::kRelu, rl::nn::Activation::kTanh);
     refused(good, tanh_out, "expected");
+    fs::remove(path);
+  }
+
+  TEST_CASE("nn: load_network rebuilds a saved network from its file alone, and refuses other files") {
+    rl::Rng rng(14);
+    rl::nn::Mlp actor({5, 16, 7, 2}, rl::nn::Activation::kRelu, rl::nn::Activation::kTanh);
+    actor.init_pytorch(rng);
+    const auto path = temp_file("network");
+    rl::nn::save_tensors(path, rl::nn::network_tensors(actor, "actor_target."));
+    const rl::nn::SavedNetwork saved = rl::nn::load_network(path);
+    CHECK(saved.prefix == "actor_target.");
+    CHECK(saved.net.sizes() == std::vector<int>{5, 16, 7, 2});
+    CHECK(saved.net.hidden_activation() == rl::nn::Activation::kRelu);
+    CHECK(saved.net.output_activation() == rl::nn::Activation::kTanh);
+    CHECK(saved.net.parameters() == actor.parameters());
+
+    auto refused = [&](const std::vector<rl::nn::NamedTensor>& tensors, const std::string& expected) {
+      rl::nn::save_tensors(path, tensors);
+      std::string message;
+      try {
+        rl::nn::load_network(path);
+      } catch (const rl::UsageError& e) {
+        message = e.what();
+      }
+      INFO("load_network must refuse this file with a message naming the problem: " << message);
+      CHECK(message.find(expected) != std::string::npos);
+    };
+    rl::nn::Adam adam(actor.parameters().size(), {});
+    auto two = rl::nn::network_tensors(actor, "actor.");
+    for (auto& t : rl::nn::optimizer_tensors(adam, "actor.")) two.push_back(t);
+    refused(two, "holds 4 tensors; a network file holds 1");
+    rl::nn::Vector v = rl::nn::Vector::Zero(3);
+    refused({rl::nn::tensor("weights", v)}, "is not a network's parameters");
+    refused({rl::nn::tensor("actor.params[3-2; relu, tanh]", v)}, "is 3x1, expected 8x1");  // the name says 8
+    refused({rl::nn::tensor("actor.params[3-0; relu, tanh]", v)}, "layer size outside");
     fs::remove(path);
   }
 }
