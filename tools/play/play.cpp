@@ -217,7 +217,9 @@ class Encoder {
   Encoder(const Settings& s, int width, int height) : s_(s) {
     if (rl::run_command("command -v ffmpeg").status != 0)
       throw UsageError("play: ffmpeg is not installed (scripts/setup installs it)");
-    const std::string gif_filter = "palettegen=stats_mode=diff[p];[g0][p]paletteuse=dither=bayer:bayer_scale=3";
+    // 64 colours, ordered dithering, and only the changed rectangle of each frame: small files.
+    const std::string gif_filter =
+        "palettegen=max_colors=64:stats_mode=diff[p];[g0][p]paletteuse=dither=bayer:bayer_scale=5:diff_mode=rectangle";
     std::string outputs;
     const std::string h264 = "-c:v libx264 -pix_fmt yuv420p -preset medium -crf 23 -threads 1 -f mp4";
     if (!s.mp4.empty() && !s.gif.empty())
