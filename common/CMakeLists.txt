@@ -28,4 +28,9 @@ target_compile_definitions(rl_common PRIVATE RL_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
 target_compile_definitions(rl_common PUBLIC EIGEN_STACK_ALLOCATION_LIMIT=2097152)
 target_link_libraries(rl_common
   PUBLIC Eigen3::Eigen fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json rl_warnings
-  PRIVATE mujoco::mujoco Boost::headers)
+  PRIVATE Boost::headers)
+if(RL_LIGHT)  # build_info records MuJoCo's version when there is one
+  target_compile_definitions(rl_common PRIVATE RL_NO_MUJOCO)
+else()
+  target_link_libraries(rl_common PRIVATE mujoco::mujoco)
+endif()

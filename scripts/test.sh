@@ -7,8 +7,22 @@
 #      fuzzes each for a few seconds.
 # The first build is the portable one for x86-64-v4 (AVX-512), which made the golden test's bytes;
 # on a CPU without AVX-512 it is built for x86-64-v3 instead, and the golden test says why it skips.
+#
+#   bash scripts/test.sh --light   the light path instead (docs/start_here.md): installs only what
+#                                  chapters 01-04 need, builds them (the light preset) and runs their tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = --light ]; then
+  bash scripts/setup --light
+  cmake --preset light
+  cmake --build --preset light
+  ctest --preset light
+  echo "scripts/test.sh --light: all tests of chapters 01-04 passed"
+  exit 0
+elif [ -n "${1:-}" ]; then
+  echo "scripts/test.sh: unknown option '$1'; allowed: --light, or nothing" >&2
+  exit 2
+fi
 bash scripts/setup
 cmake --preset ci -DRL_PORTABLE="$(bash scripts/portable_level.sh)"
 cmake --build --preset ci

@@ -10,6 +10,9 @@ rl_exercise_library(03_neural_networks SOURCES backward.cpp adam_update.cpp
   # oneDNN's kernels (nn/matmul.cpp); gomp for omp_set_num_threads (oneDNN's threads are OpenMP's)
   LINK DNNL::dnnl gomp)
 rl_exercise_library(04_dqn SOURCES dqn.cpp sum_tree.cpp LINK solutions_03_neural_networks)
+if(RL_LIGHT)  # the light build ends here: chapters 01-04
+  return()
+endif()
 # The MuJoCo task layer (common/tasks, common/rl/evaluation) plus Hopper's and InvertedDoublePendulum's rules,
 # which a learner writes in chapter 05. Every chapter from 05 on links solutions_05_mujoco_tasks.
 find_package(Threads REQUIRED)

@@ -11,15 +11,6 @@ target_compile_definitions(test_common PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOU
 add_test(NAME unit COMMAND test_common)
 set_tests_properties(unit PROPERTIES LABELS "unit")
 
-# The statistics of chapter 10 (common/stats/robust.hpp), against an oracle made once with
-# scipy, numpy and mpmath (tests/data/stats/make_oracle.py); the test itself needs no Python.
-add_executable(test_stats_robust unit/test_stats_robust.cpp)
-target_link_libraries(test_stats_robust PRIVATE rl_doctest_main solutions_10_experiments)
-target_include_directories(test_stats_robust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_stats_robust PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_test(NAME unit_stats_robust COMMAND test_stats_robust)
-set_tests_properties(unit_stats_robust PROPERTIES LABELS "unit")
-
 # The network layer beyond its exercises.
 add_executable(test_nn unit/test_nn.cpp)
 target_link_libraries(test_nn PRIVATE rl_doctest_main solutions_03_neural_networks)
@@ -30,51 +21,65 @@ add_executable(test_nn_backend unit/test_nn_backend.cpp)
 target_link_libraries(test_nn_backend PRIVATE rl_doctest_main solutions_03_neural_networks)
 add_test(NAME unit_nn_backend COMMAND test_nn_backend)
 set_tests_properties(unit_nn_backend PROPERTIES LABELS "unit")
-if(NOT RL_SANITIZE)  # the sanitizers own malloc; this test replaces it to count allocations
+if(NOT RL_SANITIZE AND NOT RL_LIGHT)  # the sanitizers own malloc; this test replaces it to count allocations
   add_executable(test_nn_alloc unit/test_nn_alloc.cpp)
   target_link_libraries(test_nn_alloc PRIVATE rl_doctest_main rl_td3_step)
   add_test(NAME unit_nn_no_allocation COMMAND test_nn_alloc)
   set_tests_properties(unit_nn_no_allocation PROPERTIES LABELS "unit")
 endif()
 
-# The MuJoCo tasks and the batched evaluator.
-add_executable(test_tasks unit/test_tasks.cpp)
-target_link_libraries(test_tasks PRIVATE rl_doctest_main solutions_05_mujoco_tasks)
-add_test(NAME unit_tasks COMMAND test_tasks)
-set_tests_properties(unit_tasks PROPERTIES LABELS "unit")
-
-# DDPG and TD3 beyond their exercises, and the checkpoint machinery.
-add_executable(test_actor_critic unit/test_actor_critic.cpp)
-target_link_libraries(test_actor_critic PRIVATE rl_doctest_main solutions_07_td3)
-add_test(NAME unit_actor_critic COMMAND test_actor_critic)
-set_tests_properties(unit_actor_critic PROPERTIES LABELS "unit")
-
-# The swap criteria of chapter 09.
-add_executable(test_swap_criteria unit/test_swap_criteria.cpp)
-target_link_libraries(test_swap_criteria PRIVATE rl_doctest_main solutions_09_conservative_td3)
-add_test(NAME unit_swap_criteria COMMAND test_swap_criteria)
-set_tests_properties(unit_swap_criteria PROPERTIES LABELS "unit")
-# Chapter 09's gradient step: the trust region (9.7) and ConservativeRule::train.
-add_executable(test_conservative_update unit/test_conservative_update.cpp)
-target_link_libraries(test_conservative_update PRIVATE rl_doctest_main solutions_09_conservative_td3)
-add_test(NAME unit_conservative_update COMMAND test_conservative_update)
-set_tests_properties(unit_conservative_update PROPERTIES LABELS "unit")
-
 # The exercise tests: one file per chapter, built against solutions/ and against exercises/.
 rl_exercise_tests(ch01 01_value_iteration SOURCES exercises/ch01_value_iteration.cpp)
 rl_exercise_tests(ch02 02_policy_iteration SOURCES exercises/ch02_policy_iteration.cpp)
 rl_exercise_tests(ch03 03_neural_networks SOURCES exercises/ch03_neural_networks.cpp)
 rl_exercise_tests(ch04 04_dqn SOURCES exercises/ch04_dqn.cpp)
-rl_exercise_tests(ch05 05_mujoco_tasks SOURCES exercises/ch05_mujoco_tasks.cpp)
-rl_exercise_tests(ch06 06_ddpg SOURCES exercises/ch06_ddpg.cpp)
-rl_exercise_tests(ch07 07_td3 SOURCES exercises/ch07_td3.cpp)
-rl_exercise_tests(ch08 08_random_walk SOURCES exercises/ch08_random_walk.cpp)
-rl_exercise_tests(ch09 09_conservative_td3 SOURCES exercises/ch09_conservative_td3.cpp)
-rl_exercise_tests(ch10 10_experiments SOURCES exercises/ch10_experiments.cpp)
-foreach(t test_ch10 test_ch10_mine)  # the oracle in tests/data/stats and tests/unit/stats_test.hpp
-  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${t} PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-endforeach()
+set(built_chapters ch01 ch02 ch03 ch04)
+
+if(NOT RL_LIGHT)  # the tests of chapters 05-10 and of the tools that need them
+  # The statistics of chapter 10 (common/stats/robust.hpp), against an oracle made once with
+  # scipy, numpy and mpmath (tests/data/stats/make_oracle.py); the test itself needs no Python.
+  add_executable(test_stats_robust unit/test_stats_robust.cpp)
+  target_link_libraries(test_stats_robust PRIVATE rl_doctest_main solutions_10_experiments)
+  target_include_directories(test_stats_robust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_stats_robust PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME unit_stats_robust COMMAND test_stats_robust)
+  set_tests_properties(unit_stats_robust PROPERTIES LABELS "unit")
+
+  # The MuJoCo tasks and the batched evaluator.
+  add_executable(test_tasks unit/test_tasks.cpp)
+  target_link_libraries(test_tasks PRIVATE rl_doctest_main solutions_05_mujoco_tasks)
+  add_test(NAME unit_tasks COMMAND test_tasks)
+  set_tests_properties(unit_tasks PROPERTIES LABELS "unit")
+
+  # DDPG and TD3 beyond their exercises, and the checkpoint machinery.
+  add_executable(test_actor_critic unit/test_actor_critic.cpp)
+  target_link_libraries(test_actor_critic PRIVATE rl_doctest_main solutions_07_td3)
+  add_test(NAME unit_actor_critic COMMAND test_actor_critic)
+  set_tests_properties(unit_actor_critic PROPERTIES LABELS "unit")
+
+  # The swap criteria of chapter 09.
+  add_executable(test_swap_criteria unit/test_swap_criteria.cpp)
+  target_link_libraries(test_swap_criteria PRIVATE rl_doctest_main solutions_09_conservative_td3)
+  add_test(NAME unit_swap_criteria COMMAND test_swap_criteria)
+  set_tests_properties(unit_swap_criteria PROPERTIES LABELS "unit")
+  # Chapter 09's gradient step: the trust region (9.7) and ConservativeRule::train.
+  add_executable(test_conservative_update unit/test_conservative_update.cpp)
+  target_link_libraries(test_conservative_update PRIVATE rl_doctest_main solutions_09_conservative_td3)
+  add_test(NAME unit_conservative_update COMMAND test_conservative_update)
+  set_tests_properties(unit_conservative_update PROPERTIES LABELS "unit")
+
+  rl_exercise_tests(ch05 05_mujoco_tasks SOURCES exercises/ch05_mujoco_tasks.cpp)
+  rl_exercise_tests(ch06 06_ddpg SOURCES exercises/ch06_ddpg.cpp)
+  rl_exercise_tests(ch07 07_td3 SOURCES exercises/ch07_td3.cpp)
+  rl_exercise_tests(ch08 08_random_walk SOURCES exercises/ch08_random_walk.cpp)
+  rl_exercise_tests(ch09 09_conservative_td3 SOURCES exercises/ch09_conservative_td3.cpp)
+  rl_exercise_tests(ch10 10_experiments SOURCES exercises/ch10_experiments.cpp)
+  foreach(t test_ch10 test_ch10_mine)  # the oracle in tests/data/stats and tests/unit/stats_test.hpp
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${t} PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  endforeach()
+  list(APPEND built_chapters ch05 ch06 ch07 ch08 ch09 ch10)
+endif()
 
 # The exercise system: exercises/ is what solutions/ generates; every shipped exercise fails;
 # every solution passes (the checker itself runs the tests, as a learner would).
@@ -101,12 +106,13 @@ set_tests_properties(repository_references_resolve check_references_catches_prob
 # preset) builds only this target. A unit or exercise test whose program is missing here fails
 # there with "not found".
 add_custom_target(unit_and_exercise_tests)
-add_dependencies(unit_and_exercise_tests test_common test_stats_robust test_nn test_nn_backend test_tasks
-  test_actor_critic test_swap_criteria test_conservative_update exgen check check_references check_listings)
-if(TARGET test_nn_alloc)
-  add_dependencies(unit_and_exercise_tests test_nn_alloc)
-endif()
-foreach(chapter ch01 ch02 ch03 ch04 ch05 ch06 ch07 ch08 ch09 ch10)
+add_dependencies(unit_and_exercise_tests test_common test_nn test_nn_backend exgen check check_references check_listings)
+foreach(t test_stats_robust test_tasks test_actor_critic test_swap_criteria test_conservative_update test_nn_alloc)
+  if(TARGET ${t})
+    add_dependencies(unit_and_exercise_tests ${t})
+  endif()
+endforeach()
+foreach(chapter ${built_chapters})
   add_dependencies(unit_and_exercise_tests test_${chapter} test_${chapter}_mine)
 endforeach()
 

@@ -8,18 +8,15 @@ foreach(tool exgen check)
   target_link_libraries(${tool} PRIVATE rl_exercise_markers)
   target_compile_definitions(${tool} PRIVATE RL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RL_BINARY_DIR="${CMAKE_BINARY_DIR}")
 endforeach()
+# The last chapter this build has (the light build: 4), so that check offers only those.
+if(RL_LIGHT)
+  target_compile_definitions(check PRIVATE RL_LAST_CHAPTER=4)
+else()
+  target_compile_definitions(check PRIVATE RL_LAST_CHAPTER=10)
+endif()
 
 # `cmake --build build/release --target exercises` regenerates exercises/ from solutions/.
 add_custom_target(exercises COMMAND exgen --root ${CMAKE_SOURCE_DIR} COMMENT "Generating exercises/ from solutions/")
-add_subdirectory(bench)
-
-# The task inspector.
-add_executable(tasks tasks/tasks.cpp)
-target_link_libraries(tasks PRIVATE solutions_05_mujoco_tasks)
-
-# The swap criteria on two files of returns.
-add_executable(swaptest swaptest/swaptest.cpp)
-target_link_libraries(swaptest PRIVATE solutions_09_conservative_td3)
 
 # The chapter texts' code listings against the code.
 add_executable(check_listings listings/check_listings.cpp)
@@ -29,6 +26,19 @@ target_link_libraries(check_listings PRIVATE rl_warnings)
 # paths outside the repository (tests/CMakeLists.txt runs it on the source tree).
 add_executable(check_references listings/check_references.cpp)
 target_link_libraries(check_references PRIVATE rl_common)
+
+if(RL_LIGHT)  # the tools below need the MuJoCo tasks or the deep RL chapters
+  return()
+endif()
+add_subdirectory(bench)
+
+# The task inspector.
+add_executable(tasks tasks/tasks.cpp)
+target_link_libraries(tasks PRIVATE solutions_05_mujoco_tasks)
+
+# The swap criteria on two files of returns.
+add_executable(swaptest swaptest/swaptest.cpp)
+target_link_libraries(swaptest PRIVATE solutions_09_conservative_td3)
 
 # Watching agents: a saved actor rendered offscreen (MuJoCo's renderer on OSMesa) to MP4 and GIF
 # with ffmpeg. MuJoCo finds OpenGL at run time; linking OSMesa is what gives it a context.

@@ -8,7 +8,9 @@
 #include <Eigen/Core>
 #include <boost/version.hpp>
 #include <fmt/format.h>
+#ifndef RL_NO_MUJOCO
 #include <mujoco/mujoco.h>
+#endif
 
 #include "build_revision.hpp"
 
@@ -30,7 +32,11 @@ nlohmann::json build_info() {
 #endif
                                __VERSION__)},
       {"eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
+#ifdef RL_NO_MUJOCO
+      {"mujoco", "none (the light build)"},
+#else
       {"mujoco", fmt::format("{}.{}.{}", mjVERSION_HEADER / 100, mjVERSION_HEADER / 10 % 10, mjVERSION_HEADER % 10)},
+#endif
       {"fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)},
       {"cli11", CLI11_VERSION},
       {"nlohmann_json", fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,

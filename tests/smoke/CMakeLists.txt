@@ -108,11 +108,6 @@ rl_smoke(ch03_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 3\\.[0-9
          CLEAN ${scratch}/mine03 ABSENT ${scratch}/mine03
          COMMAND $<TARGET_FILE:ch03_neural_networks_mine> --out ${scratch}/mine03 --quiet)
 
-# The benchmark runs (briefly) and prints one JSON object per shape.
-rl_smoke(bench_help RC 0 COMMAND $<TARGET_FILE:bench_td3_update> --help)
-rl_smoke(bench_short RC 0 COMMAND $<TARGET_FILE:bench_td3_update> --seconds 0.2 --no-torch --json --task Hopper)
-rl_smoke(bench_bad_seconds RC 2 ONE_LINE STDERR_REGEX "--seconds" COMMAND $<TARGET_FILE:bench_td3_update> --seconds 0)
-
 # Chapter 04: a short run, its reproduction from config.toml (same bits), bad input, the learner's stub.
 set(bin $<TARGET_FILE:ch04_dqn>)
 set(out ${scratch}/ch04_dqn)
@@ -130,6 +125,21 @@ rl_smoke(ch04_mine_not_implemented RC 1 ONE_LINE STDERR_REGEX "exercise 4\\.[0-9
          CLEAN ${scratch}/mine04 ABSENT ${scratch}/mine04
          COMMAND $<TARGET_FILE:ch04_dqn_mine> --total-timesteps 2000 --learning-starts 100 --out ${scratch}/mine04 --quiet)
 
+# Slow (not in CI): the default run learns CartPole-v1 (mean >= 475 over 100 greedy episodes).
+add_test(NAME slow_ch04_learns COMMAND ${CMAKE_COMMAND} "-DCMD=${bin};--seed;3;--out;${scratch}/ch04_slow;--quiet"
+         -DRC=0 "-DSTDOUT_REGEX=solved" -DCLEAN=${scratch}/ch04_slow -P ${expect})
+set_tests_properties(slow_ch04_learns PROPERTIES LABELS "slow")
+
+# The light build (RL_LIGHT: chapters 01-04) ends here; the rest needs the MuJoCo tasks.
+if(RL_LIGHT)
+  return()
+endif()
+
+# The benchmark runs (briefly) and prints one JSON object per shape.
+rl_smoke(bench_help RC 0 COMMAND $<TARGET_FILE:bench_td3_update> --help)
+rl_smoke(bench_short RC 0 COMMAND $<TARGET_FILE:bench_td3_update> --seconds 0.2 --no-torch --json --task Hopper)
+rl_smoke(bench_bad_seconds RC 2 ONE_LINE STDERR_REGEX "--seconds" COMMAND $<TARGET_FILE:bench_td3_update> --seconds 0)
+
 # Presets are data: --preset NAME and `preset = "NAME"` in a config file give the same settings.
 set(presets_ch06_ddpg our-ddpg ddpg-2018 ddpg-original)
 set(expect_ch06_ddpg "our-ddpg=batch_size = 256" "ddpg-2018=hidden = \\[400, 300\\]" "ddpg-original=tau = 0.001")
@@ -143,11 +153,6 @@ foreach(exe ch06_ddpg ch07_td3 ch09_conservative_td3)
                    -DSCRATCH=${scratch}/presets_${exe} -P ${CMAKE_CURRENT_SOURCE_DIR}/presets.cmake)
   set_tests_properties(smoke_${exe}_presets_from_flag_or_file PROPERTIES LABELS "smoke")
 endforeach()
-
-# Slow (not in CI): the default run learns CartPole-v1 (mean >= 475 over 100 greedy episodes).
-add_test(NAME slow_ch04_learns COMMAND ${CMAKE_COMMAND} "-DCMD=${bin};--seed;3;--out;${scratch}/ch04_slow;--quiet"
-         -DRC=0 "-DSTDOUT_REGEX=solved" -DCLEAN=${scratch}/ch04_slow -P ${expect})
-set_tests_properties(slow_ch04_learns PROPERTIES LABELS "slow")
 
 # Chapter 05 and the task inspector.
 set(bin $<TARGET_FILE:ch05_mujoco_tasks>)

@@ -151,8 +151,13 @@ int main(int argc, char** argv) {
     const std::string what = args.empty() ? "" : args[0];
     for (const auto& e : all) {
       if (what.empty() || e.id == what || e.chapter_dir == what || e.chapter_dir.substr(0, 2) == what ||
-          (what.size() == 1 && e.chapter_dir.substr(0, 2) == "0" + what))
-        chosen.push_back(e);
+          (what.size() == 1 && e.chapter_dir.substr(0, 2) == "0" + what)) {
+        // Only the chapters this build has (the light build, RL_LIGHT: 01-04).
+        if (std::stoi(e.chapter_dir.substr(0, 2)) <= RL_LAST_CHAPTER) chosen.push_back(e);
+        else if (!what.empty())
+          throw rl::UsageError(fmt::format("'{}' is in chapter {}, which this build leaves out (it has chapters 01-{:02}; "
+                                           "the full set-up of README.md builds them all)", what, e.chapter_dir, RL_LAST_CHAPTER));
+      }
     }
     if (chosen.empty()) throw rl::UsageError("'" + what + "' is not an exercise id or a chapter; run check to list them");
     // Build chapter by chapter, so that a compile error in one chapter hides nothing of the others.
