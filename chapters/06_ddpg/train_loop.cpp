@@ -83,6 +83,9 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--save-actors-at", cfg.save_actors_at,
               "environment steps at which to keep both actors, in actors/step_<N>/ (actor.bin, actor_target.bin)")
       ->check(rl::in_range(1, 1e9));
+  cli.flag_setting("--keep-best", cfg.keep_best,
+                   "keep the target actor of the best evaluation so far (by its mean), in best/actor_target.bin, with "
+                   "best/evaluation.json (step, means); needs --eval-target");
   cli.flag_setting("--check-finite", cfg.check_finite,
                    "end the run as diverged (exit 4) at a NaN or infinity in an observation, a critic loss or an actor");
 }
@@ -91,6 +94,8 @@ void check_loop_config(const LoopConfig& cfg) {
   if (cfg.report_episodes != 0 && cfg.report_episodes < cfg.eval_episodes)
     throw rl::UsageError(fmt::format("--report-episodes {} is below --eval-episodes {}; allowed: 0 or >= {}",
                                      cfg.report_episodes, cfg.eval_episodes, cfg.eval_episodes));
+  if (cfg.keep_best && !cfg.eval_target)
+    throw rl::UsageError("--keep-best keeps the best evaluated target actor; allowed only with --eval-target");
   if (cfg.buffer_size < cfg.batch_size)
     throw rl::UsageError(fmt::format("--buffer-size {} is smaller than --batch-size {}; allowed: >= batch size",
                                      cfg.buffer_size, cfg.batch_size));
@@ -244,6 +249,7 @@ class Loop {
   void finish(const std::string& algo);
 
  private:
+  void keep_best() const;
   std::vector<rl::EpisodeResult> evaluate_actor(rl::nn::Mlp& actor, rl::Rng& rng);
   void save_outputs(const fs::path& dir) const;
   double elapsed() const { return s_.seconds + std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -465,6 +471,7 @@ void Loop::evaluate() {
   s_.last_online_mean = mean_of(online);  // the reported means: every episode
   s_.last_target_mean = mean_of(target);
   s_.best_online_mean = std::max(s_.best_online_mean, s_.last_online_mean);
+  if (cfg_.keep_best) keep_best();
   if (!hooks_.after_evaluation) return;
   if (online.size() == static_cast<std::size_t>(cfg_.eval_episodes)) return hooks_.after_evaluation(s_.step, online, target);
   auto first = [&](const std::vector<rl::EpisodeResult>& r) {  // the test's sample: the first eval_episodes
@@ -505,6 +512,20 @@ void Loop::keep_actors() const {
   fs::create_directories(dir);
   rl::nn::save_tensors(dir / "actor.bin", rl::nn::network_tensors(agent_.actor(), "actor."));
   rl::nn::save_tensors(dir / "actor_target.bin", rl::nn::network_tensors(agent_.actor_target(), "actor_target."));
+}
+
+// (evaluate) with --keep-best: the target actor, if this evaluation's target mean beats every earlier
+// one. The best so far is read back from best/evaluation.json, not from the checkpoint: a resumed
+// run replays the same evaluations, so it writes what an uninterrupted run writes. The actor is
+// written before the JSON, so a kill between the two leaves an older mean, which the replay beats.
+void Loop::keep_best() const {
+  const fs::path dir = folder_.file("best"), info = dir / "evaluation.json";
+  if (fs::exists(info) && !(s_.last_target_mean > nlohmann::json::parse(rl::read_file(info)).at("target_mean").get<double>()))
+    return;
+  fs::create_directories(dir);
+  rl::nn::save_tensors(dir / "actor_target.bin", rl::nn::network_tensors(agent_.actor_target(), "actor_target."));
+  const nlohmann::ordered_json j = {{"step", s_.step}, {"target_mean", s_.last_target_mean}, {"online_mean", s_.last_online_mean}};
+  rl::write_file_atomic(info, j.dump(2) + "\n");
 }
 
 // The outputs, summary.json (last: it marks the run complete) and the final actors.

@@ -11,6 +11,7 @@
 //       actor and of the target actor, on their own task copies and streams
 //     every checkpoint_freq steps: save everything needed to continue bit for bit (checkpoint)
 //     at each step of save_actors_at: both actors, to watch them later                (keep)
+//     with keep_best: the target actor of the best evaluation so far, in best/       (evaluate)
 //     on SIGTERM or SIGINT: a checkpoint, then exit code 5 (rl::kExitStopped)
 //
 // With report_episodes > eval_episodes, each evaluation runs report_episodes episodes per actor
@@ -71,6 +72,7 @@ struct LoopConfig {
   std::string backend = rl::nn::kDefaultBackend;
   bool check_finite = true;
   std::vector<std::int64_t> save_actors_at;
+  bool keep_best = false;
 };
 
 // The replay buffer's capacity: buffer_size, or fewer if the run cannot store that many: its

@@ -240,6 +240,18 @@ rl_smoke(ch06_ddpg_original RC 0 CLEAN ${scratch}/ch06_original FOLDER ${scratch
 rl_smoke(ch07_save_actors_at RC 0 CLEAN ${scratch}/ch07_keep FOLDER ${scratch}/ch07_keep
          FILES actors/step_700/actor.bin actors/step_700/actor_target.bin actors/step_1500/actor.bin summary.json
          COMMAND $<TARGET_FILE:ch07_td3> --task InvertedPendulum ${short} --save-actors-at 700,1500 --out ${scratch}/ch07_keep --quiet)
+# --keep-best keeps the best target actor so far; a run killed at arbitrary moments and resumed keeps
+# the same one, byte for byte; without --eval-target there is none to keep.
+rl_smoke(ch07_keep_best RC 0 CLEAN ${scratch}/ch07_best FOLDER ${scratch}/ch07_best
+         FILES best/actor_target.bin best/evaluation.json summary.json
+         COMMAND $<TARGET_FILE:ch07_td3> --task InvertedPendulum ${short} --keep-best --out ${scratch}/ch07_best --quiet)
+add_test(NAME smoke_ch07_td3_keep_best_resume_after_kill
+         COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:ch07_td3> "-DARGS=--task;InvertedPendulum;--total-timesteps;3000;--random-steps;500;--learning-starts;500;--eval-freq;250;--eval-episodes;3;--hidden;64,64;--batch-size;64;--checkpoint-freq;300;--keep-best"
+                 -DOUT=${scratch}/ch07_best_kill -DMODE=kill "-DEXTRA=best/actor_target.bin;best/evaluation.json"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/resume.cmake)
+set_tests_properties(smoke_ch07_td3_keep_best_resume_after_kill PROPERTIES LABELS "smoke")
+rl_smoke(ch07_keep_best_needs_target RC 2 ONE_LINE STDERR_REGEX "--keep-best.*allowed only with --eval-target"
+         ABSENT ${scratch}/ch07_best_bad COMMAND $<TARGET_FILE:ch07_td3> --keep-best --no-eval-target --out ${scratch}/ch07_best_bad)
 rl_smoke(ch07_td3_2018_episode_beta RC 0 CLEAN ${scratch}/ch07_2018 FOLDER ${scratch}/ch07_2018 FILES summary.json
          COMMAND $<TARGET_FILE:ch07_td3> --preset td3-2018 --train-schedule episode --target-noise beta --task InvertedPendulum
                  ${short} --out ${scratch}/ch07_2018 --quiet)
