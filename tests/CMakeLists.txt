@@ -3,29 +3,27 @@
 add_library(rl_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(rl_doctest_main PUBLIC doctest::doctest rl_common)
 
-add_executable(test_common
-  unit/test_rng.cpp unit/test_cli.cpp unit/test_io.cpp unit/test_progress.cpp unit/test_mdp.cpp
-  unit/test_exercise_markers.cpp unit/test_rl.cpp unit/test_summary.cpp)
-target_link_libraries(test_common PRIVATE rl_doctest_main rl_exercise_markers)
+# rl_unit_test(TEST PROGRAM SOURCES... LINK...): a doctest program and its test, labelled unit.
+function(rl_unit_test name program)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_executable(${program} ${ARG_SOURCES})
+  target_link_libraries(${program} PRIVATE rl_doctest_main ${ARG_LINK})
+  add_test(NAME ${name} COMMAND ${program})
+  set_tests_properties(${name} PROPERTIES LABELS "unit")
+endfunction()
+
+rl_unit_test(unit test_common
+  SOURCES unit/test_rng.cpp unit/test_cli.cpp unit/test_io.cpp unit/test_progress.cpp unit/test_mdp.cpp
+          unit/test_exercise_markers.cpp unit/test_rl.cpp unit/test_summary.cpp
+  LINK rl_exercise_markers)
 target_compile_definitions(test_common PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_test(NAME unit COMMAND test_common)
-set_tests_properties(unit PROPERTIES LABELS "unit")
 
 # The network layer beyond its exercises.
-add_executable(test_nn unit/test_nn.cpp)
-target_link_libraries(test_nn PRIVATE rl_doctest_main solutions_03_neural_networks)
-add_test(NAME unit_nn COMMAND test_nn)
-set_tests_properties(unit_nn PROPERTIES LABELS "unit")
+rl_unit_test(unit_nn test_nn SOURCES unit/test_nn.cpp LINK solutions_03_neural_networks)
 # Its two backends (Eigen, oneDNN) against each other, and the gradient checks on both.
-add_executable(test_nn_backend unit/test_nn_backend.cpp)
-target_link_libraries(test_nn_backend PRIVATE rl_doctest_main solutions_03_neural_networks)
-add_test(NAME unit_nn_backend COMMAND test_nn_backend)
-set_tests_properties(unit_nn_backend PROPERTIES LABELS "unit")
+rl_unit_test(unit_nn_backend test_nn_backend SOURCES unit/test_nn_backend.cpp LINK solutions_03_neural_networks)
 if(NOT RL_SANITIZE AND NOT RL_LIGHT)  # the sanitizers own malloc; this test replaces it to count allocations
-  add_executable(test_nn_alloc unit/test_nn_alloc.cpp)
-  target_link_libraries(test_nn_alloc PRIVATE rl_doctest_main rl_td3_step)
-  add_test(NAME unit_nn_no_allocation COMMAND test_nn_alloc)
-  set_tests_properties(unit_nn_no_allocation PROPERTIES LABELS "unit")
+  rl_unit_test(unit_nn_no_allocation test_nn_alloc SOURCES unit/test_nn_alloc.cpp LINK rl_td3_step)
 endif()
 
 # The exercise tests: one file per chapter, built against solutions/ and against exercises/.
@@ -38,35 +36,20 @@ set(built_chapters ch01 ch02 ch03 ch04)
 if(NOT RL_LIGHT)  # the tests of chapters 05-10 and of the tools that need them
   # The statistics of chapter 10 (common/stats/robust.hpp), against an oracle made once with
   # scipy, numpy and mpmath (tests/data/stats/make_oracle.py); the test itself needs no Python.
-  add_executable(test_stats_robust unit/test_stats_robust.cpp)
-  target_link_libraries(test_stats_robust PRIVATE rl_doctest_main solutions_10_experiments)
+  rl_unit_test(unit_stats_robust test_stats_robust SOURCES unit/test_stats_robust.cpp LINK solutions_10_experiments)
   target_include_directories(test_stats_robust PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_stats_robust PRIVATE RL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_test(NAME unit_stats_robust COMMAND test_stats_robust)
-  set_tests_properties(unit_stats_robust PROPERTIES LABELS "unit")
 
   # The MuJoCo tasks and the batched evaluator.
-  add_executable(test_tasks unit/test_tasks.cpp)
-  target_link_libraries(test_tasks PRIVATE rl_doctest_main solutions_05_mujoco_tasks)
-  add_test(NAME unit_tasks COMMAND test_tasks)
-  set_tests_properties(unit_tasks PROPERTIES LABELS "unit")
+  rl_unit_test(unit_tasks test_tasks SOURCES unit/test_tasks.cpp LINK solutions_05_mujoco_tasks)
 
   # DDPG and TD3 beyond their exercises, and the checkpoint machinery.
-  add_executable(test_actor_critic unit/test_actor_critic.cpp)
-  target_link_libraries(test_actor_critic PRIVATE rl_doctest_main solutions_07_td3)
-  add_test(NAME unit_actor_critic COMMAND test_actor_critic)
-  set_tests_properties(unit_actor_critic PROPERTIES LABELS "unit")
+  rl_unit_test(unit_actor_critic test_actor_critic SOURCES unit/test_actor_critic.cpp LINK solutions_07_td3)
 
   # The swap criteria of chapter 09.
-  add_executable(test_swap_criteria unit/test_swap_criteria.cpp)
-  target_link_libraries(test_swap_criteria PRIVATE rl_doctest_main solutions_09_conservative_td3)
-  add_test(NAME unit_swap_criteria COMMAND test_swap_criteria)
-  set_tests_properties(unit_swap_criteria PROPERTIES LABELS "unit")
+  rl_unit_test(unit_swap_criteria test_swap_criteria SOURCES unit/test_swap_criteria.cpp LINK solutions_09_conservative_td3)
   # Chapter 09's gradient step: the trust region (9.7) and ConservativeRule::train.
-  add_executable(test_conservative_update unit/test_conservative_update.cpp)
-  target_link_libraries(test_conservative_update PRIVATE rl_doctest_main solutions_09_conservative_td3)
-  add_test(NAME unit_conservative_update COMMAND test_conservative_update)
-  set_tests_properties(unit_conservative_update PROPERTIES LABELS "unit")
+  rl_unit_test(unit_conservative_update test_conservative_update SOURCES unit/test_conservative_update.cpp LINK solutions_09_conservative_td3)
 
   rl_exercise_tests(ch05 05_mujoco_tasks SOURCES exercises/ch05_mujoco_tasks.cpp)
   rl_exercise_tests(ch06 06_ddpg SOURCES exercises/ch06_ddpg.cpp)

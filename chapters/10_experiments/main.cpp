@@ -125,17 +125,7 @@ int main(int argc, char** argv) {
     add_common(exec, c);
     exec->add_option("--index", index, "the plan's line, from 0")->required();
 
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-      fmt::print("{}", app.help());
-      return 0;
-    } catch (const CLI::CallForAllHelp&) {
-      fmt::print("{}", app.help("", CLI::AppFormatMode::All));
-      return 0;
-    } catch (const CLI::ParseError& e) {
-      throw rl::UsageError(std::string(e.what()) + " (see --help)");
-    }
+    rl::parse_app(app, argc, argv);
 
     if (*list) {
       for (const auto& name : ch10::experiment_names()) {

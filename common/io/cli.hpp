@@ -206,6 +206,11 @@ class Cli {
   nlohmann::json base_defaults_;        // every setting's value before any preset
 };
 
+// For the tools that use CLI11 directly, without Cli (tasks, swaptest, play, ch10_experiments):
+// parses argv; --help (and --help-all) print the help and end the program with Exit{0}; any
+// parse error is a UsageError, one line that ends "(see --help)".
+void parse_app(CLI::App& app, int argc, const char* const* argv);
+
 // The program's name as it was invoked (the file name of argv[0]), for messages and --help.
 std::string program_name(const char* argv0);
 

@@ -415,14 +415,7 @@ int main(int argc, char** argv) {
     app.add_option("--gif", s.gif, "write a GIF here");
     app.add_flag("--no-contact-forces", s.no_contact_forces, "Ant: as a run made with --no-contact-forces");
     app.add_flag("--shadows", s.shadows, "shadows and reflections (about four times slower)");
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-      std::cout << app.help();
-      return 0;
-    } catch (const CLI::ParseError& e) {
-      throw UsageError(e.what());
-    }
+    rl::parse_app(app, argc, argv);
     return play(s);
   });
 }

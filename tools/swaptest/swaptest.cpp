@@ -48,14 +48,7 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "bootstrap: seed");
     app.add_option("ONLINE", online_file, "file of the online actor's returns")->required();
     app.add_option("TARGET", target_file, "file of the target actor's returns")->required();
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-      std::cout << app.help();
-      return 0;
-    } catch (const CLI::ParseError& e) {
-      throw rl::UsageError(e.what());
-    }
+    rl::parse_app(app, argc, argv);
     if (range.size() == 2) {
       c.range_low = range[0];
       c.range_high = range[1];

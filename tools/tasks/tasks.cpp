@@ -199,17 +199,7 @@ int main(int argc, char** argv) {
     CLI::App* spd = app.add_subcommand("speed", "steps per second against a raw mj_step loop");
     add_task(spd);
     spd->add_option("--seconds", seconds, "measuring time")->check(CLI::Range(0.0, 600.0));
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-      std::cout << app.help();
-      return 0;
-    } catch (const CLI::CallForAllHelp&) {
-      std::cout << app.help("", CLI::AppFormatMode::All);
-      return 0;
-    } catch (const CLI::ParseError& e) {
-      throw UsageError(e.what());
-    }
+    rl::parse_app(app, argc, argv);
     if (app.got_subcommand("list")) {
       for (const auto& name : rl::task_names()) std::cout << name << '\n';
       return 0;
