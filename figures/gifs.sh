@@ -1,7 +1,8 @@
 #!/bin/bash
 # The chapters' GIFs (figures/gif/), made with `play` (docs/interfaces.md, "play").
 #   bash figures/gifs.sh [ch05|ch07|ch09|all] [BUILD_DIR] [SCRATCH_DIR]
-# BUILD_DIR defaults to build/portable, SCRATCH_DIR (the reruns' folders) to runs/gifs.
+# BUILD_DIR defaults to build/portable, SCRATCH_DIR (the reruns' folders) to runs/gifs. Beside each
+# GIF, its .json is play's output line: the frames, and each episode's return and length per panel.
 #
 # ch05: a uniform random policy on each of the six tasks (seconds).
 # ch07, ch09: the actors of committed runs. The runs are made again from their committed
@@ -14,7 +15,8 @@ cd "$(dirname "$0")/.."
 which=${1:-all} bin=${2:-build/portable}/bin scratch=${3:-runs/gifs}
 out=figures/gif
 mkdir -p "$out" "$scratch"
-play() { "$bin/play" --width 240 --height 180 "$@" > /dev/null; }
+# play ... --gif FILE.gif: the GIF, and play's JSON line (frames, each episode's return) in FILE.json
+play() { local gif=${*: -1}; "$bin/play" --width 240 --height 180 "$@" > "${gif%.gif}.json"; }
 
 # The committed run DATA, made again in DIR with the program and extra flags; its CSVs compared.
 rerun() {  # program data dir [flags...]
@@ -43,6 +45,6 @@ if [ "$which" = ch09 ] || [ "$which" = all ]; then
   run=$scratch/ch09_InvertedPendulum_seed1
   rerun ch09_conservative_td3 figures/data/ch09/ctd3/InvertedPendulum/seed1 "$run" --save-actors-at 22000
   play --task InvertedPendulum --actor "$run/actors/step_22000/actor.bin" --actor "$run/actors/step_22000/actor_target.bin" \
-    --episodes 3 --max-frames 90 --gif "$out/ch09_online_target_step22000.gif"
+    --seed 2 --every 2 --max-frames 110 --gif "$out/ch09_online_target_step22000.gif"
 fi
 ls -l "$out"

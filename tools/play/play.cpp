@@ -122,7 +122,7 @@ class Renderer {
     for (int g = 0; g < model_->ngeom; ++g) {
       const float tan[4] = {0.8f, 0.6f, 0.4f, 1}, floor[4] = {0.93f, 0.93f, 0.9f, 1};
       std::copy_n(model_->geom_type[g] == mjGEOM_PLANE ? floor : tan, 4, model_->geom_rgba + 4 * g);
-      if (model_->geom_type[g] == mjGEOM_PLANE) floor_ = true;
+      if (model_->geom_type[g] == mjGEOM_PLANE) floor_z_ = model_->geom_pos[3 * g + 2];
     }
     rgb_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
     frame_.resize(rgb_.size());
@@ -142,7 +142,7 @@ class Renderer {
   void draw(int i, const rl::MujocoTask& task, mjvCamera& camera, const std::string& labels, const std::string& values) {
     mj_copyData(data_, model_, task.data());
     mjv_updateScene(model_, data_, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
-    if (floor_) add_tiles(camera.lookat);
+    add_tiles(camera.lookat);
     const mjrRect viewport{i * panel_width_, 0, panel_width_, height_};
     mjr_render(viewport, &scene_, &context_);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(), &context_);
@@ -161,7 +161,8 @@ class Renderer {
 
  private:
   // A checkerboard of 1 m tiles on the floor around the point the camera looks at: without it a
-  // tracked body running on a plain floor would look as if it stood still.
+  // tracked body running on a plain floor would look as if it stood still. The pendulums have no
+  // floor; for them the tiles are a backdrop half a metre below the rail, only drawn.
   void add_tiles(const mjtNum* lookat) {
     const int reach = 12;
     const double cx = std::floor(lookat[0]), cy = std::floor(lookat[1]);
@@ -170,7 +171,7 @@ class Renderer {
         if (scene_.ngeom >= scene_.maxgeom) return;
         const double x = cx + i, y = cy + j;
         const bool dark = (static_cast<long long>(x) + static_cast<long long>(y)) % 2 != 0;
-        const mjtNum size[3] = {0.5, 0.5, 0.0005}, pos[3] = {x + 0.5, y + 0.5, 0};
+        const mjtNum size[3] = {0.5, 0.5, 0.0005}, pos[3] = {x + 0.5, y + 0.5, floor_z_};
         const mjtNum rot[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
         const float rgba[4] = {dark ? 0.55f : 0.8f, dark ? 0.6f : 0.83f, dark ? 0.65f : 0.86f, 1};
         mjv_initGeom(&scene_.geoms[scene_.ngeom++], mjGEOM_BOX, size, pos, rot, rgba);
@@ -185,7 +186,7 @@ class Renderer {
   mjvOption option_;
   mjvScene scene_;
   mjrContext context_;
-  bool floor_ = false;  // the model has a floor plane
+  double floor_z_ = -0.5;  // the height of the model's floor plane, if it has one
 };
 
 void set_camera(mjvCamera& cam, const std::string& task_name, const std::string& which, const mjModel* m) {
@@ -339,7 +340,7 @@ int play(const Settings& s) {
     for (std::size_t i = 0; i < panels.size(); ++i) {
       const Panel& p = panels[i];
       renderer.draw(static_cast<int>(i), *p.task, panels[i].camera, fmt::format("{}\nstep\nreturn", p.label),
-                    fmt::format("{}{}\n{}\n{:.1f}", s.task, p.done ? " (ended)" : "", std::min(step, p.task->steps()), p.ret));
+                    fmt::format("{}\n{}\n{:.1f}", p.done ? "ended" : "", std::min(step, p.task->steps()), p.ret));
     }
     const auto& rgb = renderer.read();
     hash = rl::fnv1a64(rgb.data(), rgb.size(), hash);
