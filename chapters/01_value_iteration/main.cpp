@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
     rl::Cli cli(program, "Value Iteration (the paper's Algorithm 1) on a tabular MDP");
     cfg.task.add_to(cli);
     cli.setting("--gamma", cfg.gamma, "discount factor")->check(rl::in_range(0, 1, rl::kOpen));
-    cli.setting("--epsilon", cfg.epsilon, "stop when ||v_k - v_{k-1}||_inf <= epsilon")->check(rl::in_range(1e-14, 1e6));
+    cli.setting("--epsilon", cfg.epsilon, "stop when ||v_k - v_{k-1}||_inf <= epsilon")
+        ->check(rl::in_range(1e-14, 1e6));
     cli.setting("--max-iterations", cfg.max_iterations, "at most this many backups")->check(rl::at_least(1));
     cli.setting("--init", cfg.init, "initial values v_0")->check(rl::one_of({"zero", "random"}));
     rl::RunOptions& run = cli.run_options();
@@ -111,9 +112,11 @@ int main(int argc, char** argv) {
 
     fmt::print("Value Iteration on {} (gamma {}, epsilon {})\n", mdp.name, cfg.gamma, cfg.epsilon);
     if (result.converged)
-      fmt::print("converged after {} iterations: ||v_k - v_(k-1)|| = {:.3g} <= epsilon\n", result.iterations, final_delta);
+      fmt::print("converged after {} iterations: ||v_k - v_(k-1)|| = {:.3g} <= epsilon\n", result.iterations,
+                 final_delta);
     else
-      fmt::print("NOT converged after {} iterations: ||v_k - v_(k-1)|| = {:.3g} > epsilon\n", result.iterations, final_delta);
+      fmt::print("NOT converged after {} iterations: ||v_k - v_(k-1)|| = {:.3g} > epsilon\n", result.iterations,
+                 final_delta);
     if (result.converged)
       fmt::print("||v_k - v*|| = {:.3g}; the stopping rule guarantees <= gamma epsilon / (1 - gamma) = {:.3g}\n",
                  final_error, guarantee);

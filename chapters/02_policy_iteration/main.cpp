@@ -69,11 +69,13 @@ int main(int argc, char** argv) {
     // 1. Policy Iteration with the chosen settings, and v* from a reference run (exact evaluation,
     // no iteration limit that matters: a finite MDP has finitely many policies).
     const auto pi = ch02::policy_iteration(mdp, cfg.gamma, evaluation, cfg.tolerance, cfg.max_iterations, pi0);
-    const auto reference = ch02::policy_iteration(mdp, cfg.gamma, ch02::Evaluation::kExact, cfg.tolerance, 1000000, pi0);
+    const auto reference =
+        ch02::policy_iteration(mdp, cfg.gamma, ch02::Evaluation::kExact, cfg.tolerance, 1000000, pi0);
     if (!reference.converged) throw std::runtime_error("the reference Policy Iteration did not converge");
     const ch02::Vector v_star = reference.v;
     rl::CsvTable pi_table({"iteration", "policy_changes", "sweeps", "error"});
-    for (const auto& step : pi.history) pi_table.row(step.k, step.policy_changes, step.sweeps, sup_norm(step.v - v_star));
+    for (const auto& step : pi.history)
+      pi_table.row(step.k, step.policy_changes, step.sweeps, sup_norm(step.v - v_star));
 
     // 2. Value Iteration on the same MDP: the same values, and a policy that is just as good.
     const auto vi = ch01::value_iteration(mdp, cfg.gamma, cfg.epsilon, ch02::Vector::Zero(mdp.n_states), 10000000);
@@ -93,8 +95,10 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < cfg.sweep_gammas.size(); ++i) {
         const double g = cfg.sweep_gammas[i];
         const auto vi_g = ch01::value_iteration(mdp, g, cfg.epsilon, ch02::Vector::Zero(mdp.n_states), 10000000);
-        const auto pi_g = ch02::policy_iteration(mdp, g, ch02::Evaluation::kExact, cfg.tolerance, cfg.max_iterations, pi0);
-        const auto pi_it = ch02::policy_iteration(mdp, g, ch02::Evaluation::kIterative, cfg.tolerance, cfg.max_iterations, pi0);
+        const auto pi_g =
+            ch02::policy_iteration(mdp, g, ch02::Evaluation::kExact, cfg.tolerance, cfg.max_iterations, pi0);
+        const auto pi_it =
+            ch02::policy_iteration(mdp, g, ch02::Evaluation::kIterative, cfg.tolerance, cfg.max_iterations, pi0);
         sweep.row(g, vi_g.iterations, pi_g.iterations, pi_it.iterations, pi_it.total_sweeps);
         progress.update(i + 1);
       }
@@ -108,7 +112,8 @@ int main(int argc, char** argv) {
     bool all_inside = true;
     for (const double eps : cfg.api_epsilons) {
       rl::Rng rng = rl::Rng::stream(run.seed, fmt::format("api_noise/{}", eps));
-      const auto steps = ch02::approximate_policy_iteration(mdp, cfg.gamma, eps, cfg.api_iterations, noise, v_star, rng);
+      const auto steps =
+          ch02::approximate_policy_iteration(mdp, cfg.gamma, eps, cfg.api_iterations, noise, v_star, rng);
       const double bound = ch02::api_bound(cfg.gamma, eps), printed = ch02::api_bound_as_printed(cfg.gamma, eps);
       double tail_max = 0;  // the bound is on the limsup: look at the second half of the run
       for (const auto& s : steps) {

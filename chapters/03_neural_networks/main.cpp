@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
     cli.setting("--batch-size", cfg.batch_size, "samples per step")->check(rl::in_range(1, 65536));
     cli.setting("--learning-rate", cfg.learning_rate, "Adam's learning rate")->check(rl::in_range(0, 1, rl::kOpenLow));
     cli.setting("--eval-freq", cfg.eval_freq, "steps between rows of training.csv")->check(rl::at_least(1));
-    cli.setting("--train-points", cfg.train_points, "training samples (the 2-d problem uses 4x)")->check(rl::at_least(1));
+    cli.setting("--train-points", cfg.train_points, "training samples (the 2-d problem uses 4x)")
+        ->check(rl::at_least(1));
     cli.setting("--noise", cfg.noise, "noise std on the 1-d targets")->check(rl::at_least(0));
     cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
     rl::RunOptions& run = cli.run_options();
@@ -139,8 +140,8 @@ int main(int argc, char** argv) {
       const auto inputs = rl::nn::check_input_gradients(net, probe, check_rng);
       gradient_check.row(p.name, "parameters", params.checked, params.max_abs_error, params.max_rel_error);
       gradient_check.row(p.name, "inputs", inputs.checked, inputs.max_abs_error, inputs.max_rel_error);
-      fmt::print("{}: gradient check, max relative error {:.2e} over {} sampled parameters, {:.2e} over {} inputs\n", p.name,
-                 params.max_rel_error, params.checked, inputs.max_rel_error, inputs.checked);
+      fmt::print("{}: gradient check, max relative error {:.2e} over {} sampled parameters, {:.2e} over {} inputs\n",
+                 p.name, params.max_rel_error, params.checked, inputs.max_rel_error, inputs.checked);
 
       // 2. Training: minibatches drawn with replacement, Adam, the loss of --loss.
       rl::nn::Adam adam(net.parameters().size(), {.learning_rate = cfg.learning_rate});

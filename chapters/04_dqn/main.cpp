@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
     cli.setting("--end-e", cfg.end_e, "epsilon at the end of the schedule")->check(rl::in_range(0, 1));
     cli.setting("--exploration-fraction", cfg.exploration_fraction, "fraction of the run over which epsilon decays")
         ->check(rl::in_range(0, 1));
-    cli.setting("--learning-rate", cfg.dqn.learning_rate, "Adam's learning rate")->check(rl::in_range(0, 1, rl::kOpenLow));
+    cli.setting("--learning-rate", cfg.dqn.learning_rate, "Adam's learning rate")
+        ->check(rl::in_range(0, 1, rl::kOpenLow));
     cli.setting("--gamma", cfg.dqn.gamma, "discount factor")->check(rl::in_range(0, 1, rl::kOpenHigh));
     cli.setting("--target-network-frequency", cfg.dqn.target_network_frequency,
                 "gradient steps between copies Q_target <- Q")->check(rl::at_least(1));
@@ -145,11 +146,13 @@ int main(int argc, char** argv) {
     std::int64_t episode = 0;
     double last_eval = 0;
     rl::Progress progress("dqn", static_cast<std::uint64_t>(cfg.total_timesteps), !run.quiet);
-    const auto decay_steps = static_cast<std::int64_t>(cfg.exploration_fraction * static_cast<double>(cfg.total_timesteps));
+    const auto decay_steps =
+        static_cast<std::int64_t>(cfg.exploration_fraction * static_cast<double>(cfg.total_timesteps));
     for (std::int64_t step = 1; step <= cfg.total_timesteps; ++step) {
       // Collect data (Algorithm 2, line 5): epsilon-greedy.
       const double epsilon = ch04::linear_schedule(cfg.start_e, cfg.end_e, decay_steps, step - 1);
-      const int action = explore_rng.uniform() < epsilon ? static_cast<int>(explore_rng.uniform_int(2)) : greedy_action(obs);
+      const int action =
+          explore_rng.uniform() < epsilon ? static_cast<int>(explore_rng.uniform_int(2)) : greedy_action(obs);
       const auto s = env.step(action);
       episode_return += s.reward;
       const float action_value = static_cast<float>(action);
@@ -204,17 +207,19 @@ int main(int argc, char** argv) {
     folder.save("episodes.csv", episodes);
     folder.save("evaluations.csv", evaluations);
     folder.save("losses.csv", losses);
-    folder.save("summary.json", nlohmann::json{{"solved", solved_at >= 0},
-                                               {"solved_at_step", solved_at >= 0 ? nlohmann::json(solved_at) : nlohmann::json(nullptr)},
-                                               {"best_eval_mean", best_eval},
-                                               {"final_eval_mean", last_eval},
-                                               {"episodes", episode},
-                                               {"gradient_steps", agent.gradient_steps()},
-                                               {"wall_time_s", wall},
-                                               {"steps_per_s", static_cast<double>(cfg.total_timesteps) / wall}});
+    folder.save("summary.json",
+                nlohmann::json{{"solved", solved_at >= 0},
+                               {"solved_at_step", solved_at >= 0 ? nlohmann::json(solved_at) : nlohmann::json(nullptr)},
+                               {"best_eval_mean", best_eval},
+                               {"final_eval_mean", last_eval},
+                               {"episodes", episode},
+                               {"gradient_steps", agent.gradient_steps()},
+                               {"wall_time_s", wall},
+                               {"steps_per_s", static_cast<double>(cfg.total_timesteps) / wall}});
     fmt::print("DQN{} on CartPole-v1, seed {}: {}; best evaluation mean {:.1f}, last {:.1f}; {:.1f} s\n",
                cfg.prioritized ? " with prioritized replay" : "", run.seed,
-               solved_at >= 0 ? fmt::format("solved (mean >= 475 over {} greedy episodes) at step {}", cfg.eval_episodes, solved_at)
+               solved_at >= 0 ? fmt::format("solved (mean >= 475 over {} greedy episodes) at step {}",
+                                            cfg.eval_episodes, solved_at)
                               : "not solved",
                best_eval, last_eval, wall);
     fmt::print("wrote {}\n", folder.path().string());

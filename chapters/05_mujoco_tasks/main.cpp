@@ -33,8 +33,9 @@ int main(int argc, char** argv) {
     allowed.insert(allowed.begin(), "all");
     cli.setting("--task", cfg.task, "task, or all")->check(rl::one_of(allowed));
     cli.setting("--episodes", cfg.episodes, "random-policy episodes per task")->check(rl::in_range(1, 100000));
-    cli.flag_setting("--contact-forces", cfg.contact_forces,
-                     "Ant: compute cfrc_ext (mj_rnePostConstraint) as v2 did on MuJoCo 1.50; --no-contact-forces leaves it 0");
+    cli.flag_setting(
+        "--contact-forces", cfg.contact_forces,
+        "Ant: compute cfrc_ext (mj_rnePostConstraint) as v2 did on MuJoCo 1.50; --no-contact-forces leaves it 0");
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
     const auto default_path = rl::default_run_path("random", cfg.task, "default", run.seed);
@@ -49,11 +50,12 @@ int main(int argc, char** argv) {
                             "velocity", "zero_action_length", "zero_action_terminated"});
     rl::CsvTable episodes({"task", "episode", "return", "length", "terminated", "forward", "healthy", "control",
                            "contact", "distance", "velocity"});
-    rl::Progress progress("random-policy episodes", tasks.size() * static_cast<std::uint64_t>(cfg.episodes), !run.quiet);
+    rl::Progress progress("random-policy episodes", tasks.size() * static_cast<std::uint64_t>(cfg.episodes),
+                          !run.quiet);
     std::uint64_t done_episodes = 0;
     std::int64_t total_steps = 0;
-    std::string table = fmt::format("{:<23} {:>4} {:>4} {:>8} {:>6}   {:>17} {:>15} {:>6}   {:>11}\n", "task", "obs", "act", "action",
-               "dt", "random return", "length", "term.", "zero action");
+    std::string table = fmt::format("{:<23} {:>4} {:>4} {:>8} {:>6}   {:>17} {:>15} {:>6}   {:>11}\n", "task", "obs",
+                                    "act", "action", "dt", "random return", "length", "term.", "zero action");
     for (const std::string& name : tasks) {
       rl::TaskOptions options;
       options.contact_forces = cfg.contact_forces;
@@ -110,10 +112,11 @@ int main(int argc, char** argv) {
       baselines.row(name, cfg.episodes, ret.mean, ret.std, len.mean, len.std, term_fraction,
                     total_terms.forward, total_terms.healthy, total_terms.control, total_terms.contact,
                     total_terms.distance, total_terms.velocity, still->steps(), int(z.terminated));
-      table += fmt::format("{:<23} {:>4} {:>4} {:>8} {:>6.3f}   {:>8.1f} +- {:>5.1f} {:>6.1f} +- {:>5.1f} {:>5.0f}%   {:>4} {}\n",
-                 name, task->obs_dim(), task->act_dim(), fmt::format("[{:g},{:g}]", task->act_low()[0], task->act_high()[0]),
-                 task->dt(), ret.mean, ret.std, len.mean, len.std, 100 * term_fraction, still->steps(),
-                 z.terminated ? "terminated" : "truncated");
+      table += fmt::format(
+          "{:<23} {:>4} {:>4} {:>8} {:>6.3f}   {:>8.1f} +- {:>5.1f} {:>6.1f} +- {:>5.1f} {:>5.0f}%   {:>4} {}\n", name,
+          task->obs_dim(), task->act_dim(), fmt::format("[{:g},{:g}]", task->act_low()[0], task->act_high()[0]),
+          task->dt(), ret.mean, ret.std, len.mean, len.std, 100 * term_fraction, still->steps(),
+          z.terminated ? "terminated" : "truncated");
     }
     progress.finish();
     std::cout << table;

@@ -1,8 +1,9 @@
 // DDPG (Lillicrap et al. 2015; the paper's Algorithm 4): a deterministic actor pi_theta, a critic
 // Q_phi, and their targets, updated by Polyak averaging after every gradient step (Agent::train).
-//   critic: minimise (1/B) sum (Q_phi(s, a) - y)^2,  y = r + gamma (1 - terminated) Q_phi-(s', pi_theta-(s'))   (6.1), (6.2)
-//   actor:  maximise (1/B) sum Q_phi(s, pi_theta(s)), through the critic's action gradient                      (6.3)
-//   targets: phi- <- tau phi + (1 - tau) phi-,  theta- <- tau theta + (1 - tau) theta-                          (6.4)
+//   critic: minimise (1/B) sum (Q_phi(s, a) - y)^2,                                         (6.2)
+//           y = r + gamma (1 - terminated) Q_phi-(s', pi_theta-(s'))                         (6.1)
+//   actor:  maximise (1/B) sum Q_phi(s, pi_theta(s)), through the critic's action gradient  (6.3)
+//   targets: phi- <- tau phi + (1 - tau) phi-,  theta- <- tau theta + (1 - tau) theta-      (6.4)
 #pragma once
 
 #include <cstdint>
@@ -32,8 +33,8 @@ struct DdpgConfig {
 
 // eq. (6.1): y = r + gamma (1 - terminated) next_q, column by column; all (1 x B). `truncated` is
 // given for the lesson: a time-limit end bootstraps. Exercise 6.1.
-void ddpg_target(const Matrix& rewards, const Matrix& terminated, const Matrix& truncated, const rl::nn::ConstRef& next_q,
-                 double gamma, Matrix& y);
+void ddpg_target(const Matrix& rewards, const Matrix& terminated, const Matrix& truncated,
+                 const rl::nn::ConstRef& next_q, double gamma, Matrix& y);
 
 class Ddpg final : public Agent {
  public:

@@ -12,7 +12,8 @@ namespace ch06 {
 
 inline void add_ddpg_settings(rl::Cli& cli, DdpgConfig& c) {
   cli.setting("--hidden", c.hidden, "hidden layer sizes of actor and critics")->check(rl::in_range(1, 65536));
-  cli.setting("--action-layer", c.action_layer, "critic layer the action enters: 0 input (TD3), 1 second (original DDPG)")
+  cli.setting("--action-layer", c.action_layer,
+              "critic layer the action enters: 0 input (TD3), 1 second (original DDPG)")
       ->check(rl::in_range(0, 1));
   cli.setting("--init", c.init,
               "initialisation: pytorch, every layer U(+-1/sqrt(fan_in)); ddpg, the same but the final layers U(+-3e-3)")

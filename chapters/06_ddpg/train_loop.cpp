@@ -43,25 +43,32 @@ class AddElapsed {
 
 void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.setting("--task", cfg.task, "one of the six MuJoCo tasks")->check(rl::one_of(rl::task_names()));
-  cli.setting("--total-timesteps", cfg.total_timesteps, "environment steps (evaluation steps not counted, unless --eval-in-budget)")->check(rl::in_range(1, 1e9));
+  cli.setting("--total-timesteps", cfg.total_timesteps,
+              "environment steps (evaluation steps not counted, unless --eval-in-budget)")
+      ->check(rl::in_range(1, 1e9));
   cli.setting("--random-steps", cfg.random_steps, "uniform random actions for the first steps")->check(rl::at_least(0));
   cli.setting("--learning-starts", cfg.learning_starts, "environment steps before the first gradient step")
       ->check(rl::at_least(0));
-  cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity (first in, first out)")->check(rl::in_range(1, 1e8));
+  cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity (first in, first out)")
+      ->check(rl::in_range(1, 1e8));
   cli.setting("--batch-size", cfg.batch_size, "transitions per gradient step")->check(rl::in_range(1, 65536));
   cli.choice("--exploration", cfg.exploration, {{"gaussian", Exploration::kGaussian}, {"ou", Exploration::kOu}},
              "exploration noise: gaussian, N(0, exploration_noise^2); or ou, Ornstein-Uhlenbeck");
   cli.setting("--exploration-noise", cfg.exploration_noise, "sigma of the exploration noise ([-1, 1] units)")
       ->check(rl::in_range(0, 10));
-  cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion (original DDPG)")->check(rl::in_range(0, 1));
+  cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion (original DDPG)")
+      ->check(rl::in_range(0, 1));
   cli.setting("--ou-sigma", cfg.ou_sigma, "Ornstein-Uhlenbeck noise scale (original DDPG)")->check(rl::in_range(0, 10));
-  cli.choice("--train-schedule", cfg.train_schedule, {{"step", TrainSchedule::kStep}, {"episode", TrainSchedule::kEpisode}},
+  cli.choice("--train-schedule", cfg.train_schedule,
+             {{"step", TrainSchedule::kStep}, {"episode", TrainSchedule::kEpisode}},
              "step: one update per environment step; episode: as many updates as the episode had steps, at its end");
   cli.flag_setting("--timeout-terminal", cfg.timeout_terminal,
                    "store time-limit ends as terminal (errata 9); the default bootstraps through them");
-  cli.flag_setting("--contact-forces", cfg.contact_forces, "Ant: compute cfrc_ext with mj_rnePostConstraint, as v2 on MuJoCo 1.50 did (chapter 05)");
+  cli.flag_setting("--contact-forces", cfg.contact_forces,
+                   "Ant: compute cfrc_ext with mj_rnePostConstraint, as v2 on MuJoCo 1.50 did (chapter 05)");
   cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
-  cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation (the swap test's sample)")
+  cli.setting("--eval-episodes", cfg.eval_episodes,
+              "deterministic episodes per actor per evaluation (the swap test's sample)")
       ->check(rl::in_range(1, 10000));
   cli.setting("--report-episodes", cfg.report_episodes,
               "episodes per actor per evaluation for the reported curve, of which the first --eval-episodes are "
@@ -74,9 +81,11 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
                    "store evaluation transitions in the replay buffer (errata 9); the default does not");
   cli.flag_setting("--paired-evaluation", cfg.paired_evaluation,
                    "evaluate both actors from the same start states (default: independent streams)");
-  cli.setting("--eval-threads", cfg.eval_threads, "threads stepping the evaluation copies (results do not depend on it)")
+  cli.setting("--eval-threads", cfg.eval_threads,
+              "threads stepping the evaluation copies (results do not depend on it)")
       ->check(rl::in_range(1, 256));
-  cli.setting("--checkpoint-freq", cfg.checkpoint_freq, "environment steps between checkpoints")->check(rl::at_least(1));
+  cli.setting("--checkpoint-freq", cfg.checkpoint_freq, "environment steps between checkpoints")
+      ->check(rl::at_least(1));
   cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
       ->check(rl::at_least(1));
   cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
@@ -86,8 +95,9 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.flag_setting("--keep-best", cfg.keep_best,
                    "keep the target actor of the best evaluation so far (by its mean), in best/actor_target.bin, with "
                    "best/evaluation.json (step, means); needs --eval-target");
-  cli.flag_setting("--check-finite", cfg.check_finite,
-                   "end the run as diverged (exit 4) at a NaN or infinity in an observation, a critic loss or an actor");
+  cli.flag_setting(
+      "--check-finite", cfg.check_finite,
+      "end the run as diverged (exit 4) at a NaN or infinity in an observation, a critic loss or an actor");
 }
 
 void check_loop_config(const LoopConfig& cfg) {
@@ -151,7 +161,8 @@ std::ptrdiff_t first_not_finite(std::span<const float> x) {
 std::string not_finite_parameter(rl::nn::Mlp& net, const std::string& name) {
   for (const auto& t : rl::nn::network_tensors(net, name + ".")) {
     const std::span<const float> v(static_cast<const float*>(t.data), static_cast<std::size_t>(t.rows * t.cols));
-    if (const auto i = first_not_finite(v); i >= 0) return fmt::format("{} is {} at entry {}", t.name, v[static_cast<std::size_t>(i)], i);
+    if (const auto i = first_not_finite(v); i >= 0)
+      return fmt::format("{} is {} at entry {}", t.name, v[static_cast<std::size_t>(i)], i);
   }
   return "";
 }
@@ -231,6 +242,8 @@ class Loop {
   bool budget_left() const { return s_.step + (cfg_.eval_in_budget ? s_.eval_steps : 0) < cfg_.total_timesteps; }
   bool evaluation_due() const { return s_.step % cfg_.eval_freq == 0; }
   bool checkpoint_due() const { return s_.step % cfg_.checkpoint_freq == 0 && budget_left(); }
+  // One gradient step per environment step once past learning_starts (train_schedule = step).
+  bool learning_due() const { return cfg_.train_schedule == TrainSchedule::kStep && s_.step > cfg_.learning_starts; }
   bool keep_due() const {
     return std::find(cfg_.save_actors_at.begin(), cfg_.save_actors_at.end(), s_.step) != cfg_.save_actors_at.end();
   }
@@ -360,12 +373,14 @@ void Loop::start_episode() {
 // (act): uniform in [-1, 1]^n during the random steps, then the behaviour actor plus exploration noise.
 void Loop::act() {
   const std::vector<double>& o = task_->observation();
-  for (int i = 0; i < obs_dim_; ++i) obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < obs_dim_; ++i)
+    obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
   if (s_.step < cfg_.random_steps) {
     for (auto& a : action_) a = static_cast<float>(rng_.exploration.uniform(-1.0, 1.0));
     return;
   }
-  if (hooks_.collect_every_step && hooks_.collect_with_target) s_.collecting_with_target = hooks_.collect_with_target(s_.step);
+  if (hooks_.collect_every_step && hooks_.collect_with_target)
+    s_.collecting_with_target = hooks_.collect_with_target(s_.step);
   for (int i = 0; i < obs_dim_; ++i) obs_column_(i, 0) = obs_f_[static_cast<std::size_t>(i)];
   rl::nn::Mlp& behaviour = s_.collecting_with_target ? agent_.actor_target() : agent_.actor();
   const rl::nn::MatrixMap pi = behaviour.forward(obs_column_);
@@ -380,13 +395,15 @@ void Loop::act() {
 // (step): the task at max_action * a; the next observation, checked with --check-finite.
 rl::StepResult Loop::step() {
   for (int i = 0; i < act_dim_; ++i)
-    env_action_[static_cast<std::size_t>(i)] = static_cast<double>(action_[static_cast<std::size_t>(i)]) * max_action_[static_cast<std::size_t>(i)];
+    env_action_[static_cast<std::size_t>(i)] =
+        static_cast<double>(action_[static_cast<std::size_t>(i)]) * max_action_[static_cast<std::size_t>(i)];
   const rl::StepResult r = task_->step(std::span<const double>(env_action_));
   ++s_.step;
   ++s_.episode_length;
   s_.episode_return += r.reward;
   const std::vector<double>& o2 = task_->observation();
-  for (int i = 0; i < obs_dim_; ++i) next_obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < obs_dim_; ++i)
+    next_obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
   if (s_.step == poison_at_) next_obs_f_[0] = std::numeric_limits<float>::quiet_NaN();
   if (cfg_.check_finite && diverged_.empty())
     if (const auto i = first_not_finite(next_obs_f_); i >= 0)
@@ -431,7 +448,8 @@ void Loop::end_episode(const rl::StepResult& r) {
 
 // Both actors' parameters, checked before each evaluation (a NaN there would be evaluated otherwise).
 void Loop::check_actors() {
-  for (auto [net, name] : {std::pair<rl::nn::Mlp*, const char*>{&agent_.actor(), "actor"}, {&agent_.actor_target(), "actor_target"}})
+  for (auto [net, name] :
+       {std::pair<rl::nn::Mlp*, const char*>{&agent_.actor(), "actor"}, {&agent_.actor_target(), "actor_target"}})
     if (std::string what = not_finite_parameter(*net, name); !what.empty()) {
       diverged_ = fmt::format("the parameter {} at environment step {}", what, s_.step);
       return;
@@ -473,9 +491,11 @@ void Loop::evaluate() {
   s_.best_online_mean = std::max(s_.best_online_mean, s_.last_online_mean);
   if (cfg_.keep_best) keep_best();
   if (!hooks_.after_evaluation) return;
-  if (online.size() == static_cast<std::size_t>(cfg_.eval_episodes)) return hooks_.after_evaluation(s_.step, online, target);
+  if (online.size() == static_cast<std::size_t>(cfg_.eval_episodes))
+    return hooks_.after_evaluation(s_.step, online, target);
   auto first = [&](const std::vector<rl::EpisodeResult>& r) {  // the test's sample: the first eval_episodes
-    return std::vector<rl::EpisodeResult>(r.begin(), r.begin() + std::min<std::ptrdiff_t>(cfg_.eval_episodes, std::ssize(r)));
+    return std::vector<rl::EpisodeResult>(r.begin(),
+                                          r.begin() + std::min<std::ptrdiff_t>(cfg_.eval_episodes, std::ssize(r)));
   };
   hooks_.after_evaluation(s_.step, first(online), first(target));
 }
@@ -520,11 +540,13 @@ void Loop::keep_actors() const {
 // written before the JSON, so a kill between the two leaves an older mean, which the replay beats.
 void Loop::keep_best() const {
   const fs::path dir = folder_.file("best"), info = dir / "evaluation.json";
-  if (fs::exists(info) && !(s_.last_target_mean > nlohmann::json::parse(rl::read_file(info)).at("target_mean").get<double>()))
+  if (fs::exists(info) &&
+      !(s_.last_target_mean > nlohmann::json::parse(rl::read_file(info)).at("target_mean").get<double>()))
     return;
   fs::create_directories(dir);
   rl::nn::save_tensors(dir / "actor_target.bin", rl::nn::network_tensors(agent_.actor_target(), "actor_target."));
-  const nlohmann::ordered_json j = {{"step", s_.step}, {"target_mean", s_.last_target_mean}, {"online_mean", s_.last_online_mean}};
+  const nlohmann::ordered_json j = {
+      {"step", s_.step}, {"target_mean", s_.last_target_mean}, {"online_mean", s_.last_online_mean}};
   rl::write_file_atomic(info, j.dump(2) + "\n");
 }
 
@@ -552,7 +574,8 @@ void Loop::finish(const std::string& algo) {
   if (hooks_.summary) hooks_.summary(summary);
   if (diverged_.empty()) {  // the final policies, to watch or evaluate again (nn/serialize.hpp's format)
     rl::nn::save_tensors(folder_.file("actor.bin"), rl::nn::network_tensors(agent_.actor(), "actor."));
-    rl::nn::save_tensors(folder_.file("actor_target.bin"), rl::nn::network_tensors(agent_.actor_target(), "actor_target."));
+    rl::nn::save_tensors(folder_.file("actor_target.bin"),
+                         rl::nn::network_tensors(agent_.actor_target(), "actor_target."));
   }
   folder_.save("summary.json", summary);
   // A finished run needs no checkpoint; a diverged one keeps its last good ones.
@@ -575,7 +598,7 @@ void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     loop.act();                                                                            // (act)
     const rl::StepResult r = loop.step();                                                  // (step)
     loop.store(r);                                                                         // (store)
-    if (cfg.train_schedule == TrainSchedule::kStep && loop.state().step > cfg.learning_starts) loop.learn(1);  // (learn)
+    if (loop.learning_due()) loop.learn(1);                                                 // (learn)
     if (r.terminated || r.truncated) loop.end_episode(r);  // with train_schedule = episode, its updates
     if (loop.evaluation_due() && cfg.check_finite && loop.diverged().empty()) loop.check_actors();  // (evaluate)
     if (loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // a diverged actor is not evaluated

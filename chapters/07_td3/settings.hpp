@@ -15,8 +15,9 @@ inline void add_td3_settings(rl::Cli& cli, Td3Config& td3) {
       ->check(rl::in_range(0, 10));
   cli.setting("--policy-frequency", td3.policy_frequency, "d of (7.3): critic steps per actor step")
       ->check(rl::in_range(1, 1000));
-  cli.choice("--target-noise", td3.target_noise, {{"gaussian", TargetNoise::kGaussian}, {"beta", TargetNoise::kBeta}},
-             "smoothing noise: gaussian, clip(N(0, sigma^2), -c, c) (TD3); or beta, (2 Beta(4,4) - 1) c (the C-TD3 code)");
+  cli.choice(
+      "--target-noise", td3.target_noise, {{"gaussian", TargetNoise::kGaussian}, {"beta", TargetNoise::kBeta}},
+      "smoothing noise: gaussian, clip(N(0, sigma^2), -c, c) (TD3); or beta, (2 Beta(4,4) - 1) c (the C-TD3 code)");
 }
 
 // The td3-2018 settings: the TD3 paper's and the Conservative TD3 authors' (400-300, lr 1e-3,

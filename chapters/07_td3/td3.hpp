@@ -55,7 +55,9 @@ class Td3 final : public ch06::Agent {
   // (7.1)-(7.2): the smoothed target action, one clipped double-Q target, both critics onto it. Exercise 7.4.
   ch06::TrainStats critic_step(const rl::Batch& batch) override;
   bool actor_step_due() const override { return policy_update_due(iterations_, config_.policy_frequency); }  // (7.3)
-  ch06::Critic& actor_critic() override { return config_.base.actor_through_target_critic ? critic1_target_ : critic1_; }
+  ch06::Critic& actor_critic() override {
+    return config_.base.actor_through_target_critic ? critic1_target_ : critic1_;
+  }
   rl::nn::Adam& actor_optimizer() override { return actor_adam_; }
   std::span<const ch06::CriticPair> critics() override { return pairs_; }
   float tau() const override { return static_cast<float>(config_.base.tau); }

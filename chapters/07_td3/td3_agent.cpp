@@ -64,7 +64,8 @@ void Td3::checkpoint(rl::CheckpointState& state) {
 std::unique_ptr<Td3> make_td3(const std::string& task, const Td3Config& config, std::uint64_t seed) {
   const auto probe = rl::make_task(task);
   rl::Rng init_rng = rl::Rng::stream(seed, "init");
-  return std::make_unique<Td3>(probe->obs_dim(), probe->act_dim(), config, init_rng, rl::Rng::stream(seed, "target_noise"));
+  return std::make_unique<Td3>(probe->obs_dim(), probe->act_dim(), config, init_rng,
+                               rl::Rng::stream(seed, "target_noise"));
 }
 
 }  // namespace ch07

@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
 
     rl::CsvTable table({"q", "bin", "closed_form", "power_iteration", "simulation", "paper_as_printed"});
     nlohmann::json per_q = nlohmann::json::array();
-    fmt::print("{:>5} {:>10} {:>12} {:>14} {:>14} {:>12}\n", "q", "E[bin]/K", "P(top bin)", "|cf - power|", "|cf - sim|",
-               "iterations");
+    fmt::print("{:>5} {:>10} {:>12} {:>14} {:>14} {:>12}\n", "q", "E[bin]/K", "P(top bin)", "|cf - power|",
+               "|cf - sim|", "iterations");
     for (const double q : cfg.improve_probs) {
       const std::vector<double> cf = ch08::stationary_closed_form(q, cfg.bins);
       const ch08::PowerIteration power = ch08::stationary_power_iteration(q, cfg.bins);
@@ -57,8 +57,8 @@ int main(int argc, char** argv) {
         paper_sum += paper[i];
       }
       const double k_max = cfg.bins - 1;
-      fmt::print("{:>5} {:>10.4f} {:>12.4f} {:>14.2e} {:>14.2e} {:>12}\n", q, mean / k_max, cf.back(), max_power, max_sim,
-                 power.iterations);
+      fmt::print("{:>5} {:>10.4f} {:>12.4f} {:>14.2e} {:>14.2e} {:>12}\n", q, mean / k_max, cf.back(), max_power,
+                 max_sim, power.iterations);
       per_q.push_back({{"q", q}, {"mean_bin_fraction", mean / k_max}, {"p_top_bin", cf.back()},
                        {"max_abs_closed_vs_power", max_power}, {"max_abs_closed_vs_simulation", max_sim},
                        {"power_iterations", power.iterations}, {"paper_formula_sum", paper_sum}});

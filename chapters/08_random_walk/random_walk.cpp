@@ -23,7 +23,8 @@ std::vector<double> paper_formula_as_printed(double q, int bins) {
   const double r = q / (1 - q);
   const double range_over_delta = bins - 1;  // (v_max - v_min) / Delta with v_min = 0, Delta = 1
   std::vector<double> p(static_cast<std::size_t>(bins));
-  for (int k = 0; k < bins; ++k) p[static_cast<std::size_t>(k)] = std::pow(r, k) * (1 - r) / (1 - r * range_over_delta + 1);
+  for (int k = 0; k < bins; ++k)
+    p[static_cast<std::size_t>(k)] = std::pow(r, k) * (1 - r) / (1 - r * range_over_delta + 1);
   return p;
 }
 

@@ -34,7 +34,9 @@ void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons) {
               "lambda of the trust-region term lambda * ||pi(s) - pi_target(s)||^2 in the actor loss (9.7)")
       ->check(rl::in_range(0, 1e6));
   cli.choice("--collect", cons.collect,
-             {{"alternate", Collect::kAlternate}, {"alternate-step", Collect::kAlternateStep}, {"online", Collect::kOnline},
+             {{"alternate", Collect::kAlternate},
+              {"alternate-step", Collect::kAlternateStep},
+              {"online", Collect::kOnline},
               {"target", Collect::kTarget}},
              "which actor collects data: alternate (per episode), alternate-step, online or target");
   cli.flag_setting("--swap-critic", cons.swap_critic, "also hard-copy the critics into their targets on a swap");

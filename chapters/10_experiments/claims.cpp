@@ -64,7 +64,8 @@ std::ptrdiff_t first_reaching(const std::vector<double>& m, double tau) {
 // A comparison of one statistic on each task: X's and Y's seeds, all and without failed seeds.
 struct Comparison {
   std::string statistic;  // e.g. "P(sigma of C-TD3 < sigma of TD3)"
-  std::function<std::vector<double>(const std::vector<SeedFacts>&, const std::string& task)> values;  // higher: the claim's side
+  std::function<std::vector<double>(const std::vector<SeedFacts>&, const std::string& task)>
+      values;  // higher: the claim's side
   bool higher = true;
 };
 
@@ -125,11 +126,14 @@ struct ClaimTable {
 };
 
 ClaimTable claim_table(const Comparison& c, const std::vector<std::string>& tasks, const Facts& f, const std::string& x,
-                       const std::string& y, std::size_t planned, const std::function<std::string(const std::string&, const std::vector<SeedFacts>&,
-                                                                               const std::vector<SeedFacts>&)>& summary) {
+                       const std::string& y, std::size_t planned,
+                       const std::function<std::string(const std::string&, const std::vector<SeedFacts>&,
+                                                       const std::vector<SeedFacts>&)>& summary) {
   ClaimTable t;
-  t.markdown = fmt::format("| task | seeds C-TD3 / TD3 | what the seeds show | {} [95% CI] | verdict | without failed seeds |\n"
-                           "|---|---|---|---|---|---|\n", c.statistic);
+  t.markdown = fmt::format(
+      "| task | seeds C-TD3 / TD3 | what the seeds show | {} [95% CI] | verdict | without failed seeds |\n"
+      "|---|---|---|---|---|---|\n",
+      c.statistic);
   for (const auto& task : tasks) {
     const auto* xs = find(f, x, task);
     const auto* ys = find(f, y, task);
@@ -142,7 +146,8 @@ ClaimTable claim_table(const Comparison& c, const std::vector<std::string>& task
     if (row.word.rfind("incomplete", 0) == 0) ++t.incomplete;
     t.per_task.push_back(row.json);
     const auto bar = row.cells.find(" | ");
-    t.markdown.append(fmt::format("| {} | {} | {} | {} |\n", task, row.cells.substr(0, bar), shows, row.cells.substr(bar + 3)));
+    t.markdown.append(
+        fmt::format("| {} | {} | {} | {} |\n", task, row.cells.substr(0, bar), shows, row.cells.substr(bar + 3)));
   }
   return t;
 }
@@ -161,15 +166,19 @@ nlohmann::json interval_json(const rl::stats::Interval& i) {
 
 ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t planned_seeds) {
   ClaimsReport r;
-  auto threshold = [&](const std::string& task) { return e.thresholds.count(task) ? e.thresholds.at(task) : std::nan(""); };
+  auto threshold = [&](const std::string& task) {
+    return e.thresholds.count(task) ? e.thresholds.at(task) : std::nan("");
+  };
   auto drops = [&](const std::vector<SeedFacts>& seeds, const std::string& task) {
     return each(seeds, [&](const SeedFacts& s) {
-      return static_cast<double>(s.reported.empty() ? 0 : rl::stats::count_drops_after_reaching(s.reported, threshold(task)));
+      return static_cast<double>(
+          s.reported.empty() ? 0 : rl::stats::count_drops_after_reaching(s.reported, threshold(task)));
     });
   };
   auto reached = [&](const std::vector<SeedFacts>& seeds, const std::string& task) {
-    return static_cast<int>(std::count_if(seeds.begin(), seeds.end(),
-                                          [&](const SeedFacts& s) { return first_reaching(s.reported, threshold(task)) >= 0; }));
+    return static_cast<int>(std::count_if(seeds.begin(), seeds.end(), [&](const SeedFacts& s) {
+      return first_reaching(s.reported, threshold(task)) >= 0;
+    }));
   };
   auto finals = [](const std::vector<SeedFacts>& seeds, const std::string&) { return each(seeds, final_of); };
   std::string md;
@@ -177,9 +186,10 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
   if (e.name == "figure3") {
     const std::string x = variant_of(e, "ctd3"), y = variant_of(e, "td3");
     // The baseline check: our TD3's mean final score against the published TD3 at the same steps.
-    md.append("## The baseline check: our TD3 against the published TD3\n\n"
-              "| task | our steps | our TD3, mean final [95% CI] | published TD3 (steps) | ours / published | verdict |\n"
-              "|---|---|---|---|---|---|\n");
+    md.append(
+        "## The baseline check: our TD3 against the published TD3\n\n"
+        "| task | our steps | our TD3, mean final [95% CI] | published TD3 (steps) | ours / published | verdict |\n"
+        "|---|---|---|---|---|---|\n");
     nlohmann::json baseline = nlohmann::json::array();
     for (const auto& task : e.tasks) {
       const auto* ys = find(f, y, task);
@@ -191,10 +201,14 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
       std::string word = steps != pub.steps ? fmt::format("needs {} steps", pub.steps)
                          : ci.estimate >= 0.5 * pub.mean ? "sound" : "below half: a bug to find";
       if (ys->size() < planned_seeds) word += fmt::format(" (so far: {} of {} seeds)", ys->size(), planned_seeds);
-      baseline.push_back({{"task", task}, {"steps", steps}, {"final", interval_json(ci)}, {"published_steps", pub.steps},
-                          {"published_mean", pub.mean}, {"verdict", word}});
-      md.append(fmt::format("| {} | {} | {} | {:.0f} ({}) | {} | {} |\n", task, steps, interval_text(ci, 1), pub.mean, pub.steps,
-                            steps == pub.steps ? fmt::format("{:.2f}", ci.estimate / pub.mean) : "-", word));
+      baseline.push_back({{"task", task},
+                          {"steps", steps},
+                          {"final", interval_json(ci)},
+                          {"published_steps", pub.steps},
+                          {"published_mean", pub.mean},
+                          {"verdict", word}});
+      md.append(fmt::format("| {} | {} | {} | {:.0f} ({}) | {} | {} |\n", task, steps, interval_text(ci, 1), pub.mean,
+                            pub.steps, steps == pub.steps ? fmt::format("{:.2f}", ci.estimate / pub.mean) : "-", word));
     }
     r.json["baseline"] = baseline;
 
@@ -204,10 +218,12 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
       const bool yes = t.judged == static_cast<int>(tasks.size()) && t.reproduced >= needed;
       std::string word = yes ? "reproduced" : "not reproduced";
       if (!yes && (t.incomplete > 0 || t.judged < static_cast<int>(tasks.size()))) word = "incomplete";
-      md.append(fmt::format("\n## {}\n\n{}\n**{}**: reproduced on {} of {} tasks; the rule needs {}.\n", title, t.markdown, word,
-                            t.reproduced, t.judged, needed));
-      r.json[key] = {{"claim", title}, {"statistic", c.statistic}, {"per_task", t.per_task}, {"tasks_reproduced", t.reproduced},
-                     {"tasks_judged", t.judged}, {"tasks_needed", needed}, {"verdict", word}};
+      md.append(fmt::format("\n## {}\n\n{}\n**{}**: reproduced on {} of {} tasks; the rule needs {}.\n", title,
+                            t.markdown, word, t.reproduced, t.judged, needed));
+      r.json[key] = {{"claim", title},           {"statistic", c.statistic},
+                     {"per_task", t.per_task},   {"tasks_reproduced", t.reproduced},
+                     {"tasks_judged", t.judged}, {"tasks_needed", needed},
+                     {"verdict", word}};
     };
     auto neg = [](std::vector<double> v) {
       for (double& a : v) a = -a;
@@ -227,8 +243,8 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
 
     // Claim 2: fewer drops (10.6) on most tasks (at least four of six).
     section("claim2", "Claim 2: C-TD3 is more stable on most tasks (fewer drops below the threshold)",
-            {"P(drops C-TD3 < drops TD3)", [&](const std::vector<SeedFacts>& s, const std::string& task) { return neg(drops(s, task)); },
-             true},
+            {"P(drops C-TD3 < drops TD3)",
+             [&](const std::vector<SeedFacts>& s, const std::string& task) { return neg(drops(s, task)); }, true},
             e.tasks, static_cast<int>(e.tasks.size()) / 2 + 1,
             [&](const std::string& task, const std::vector<SeedFacts>& a, const std::vector<SeedFacts>& b) {
               const auto da = drops(a, task), db = drops(b, task);
@@ -241,9 +257,11 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
     // (over the seeds that reached it and have later evaluations).
     {
       const std::vector<std::string> pendulums = {"InvertedPendulum", "InvertedDoublePendulum"};
-      md.append("\n## Claim 3: on the pendulums, an optimal policy once found is kept (a lower drop rate)\n\n"
-                "| task | seeds that reached the threshold, C-TD3 / TD3 | drop rate (drops / later evaluations), C-TD3 / TD3 | "
-                "P(rate C-TD3 < rate TD3) [95% CI] | verdict |\n|---|---|---|---|---|\n");
+      md.append(
+          "\n## Claim 3: on the pendulums, an optimal policy once found is kept (a lower drop rate)\n\n"
+          "| task | seeds that reached the threshold, C-TD3 / TD3 | drop rate (drops / later evaluations), C-TD3 / TD3 "
+          "| "
+          "P(rate C-TD3 < rate TD3) [95% CI] | verdict |\n|---|---|---|---|---|\n");
       nlohmann::json per_task = nlohmann::json::array();
       int reproduced = 0, judged = 0;
       for (const auto& task : pendulums) {
@@ -276,18 +294,21 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
           p_text = interval_text(v.p);
           p = interval_json(v.p);
         }
-        if (xs->size() < planned_seeds || ys->size() < planned_seeds) word = incomplete(xs->size(), ys->size(), planned_seeds);
+        if (xs->size() < planned_seeds || ys->size() < planned_seeds)
+          word = incomplete(xs->size(), ys->size(), planned_seeds);
         if (word == "reproduced") ++reproduced;
         per_task.push_back({{"task", task}, {"seeds_reached_x", rx.size()}, {"seeds_reached_y", ry.size()},
                             {"drops_x", dx}, {"later_evaluations_x", lx}, {"drops_y", dy}, {"later_evaluations_y", ly},
                             {"p", p}, {"verdict", word}});
-        md.append(fmt::format("| {} | {} / {} | {}/{} / {}/{} | {} | {} |\n", task, rx.size(), ry.size(), dx, lx, dy, ly, p_text, word));
+        md.append(fmt::format("| {} | {} / {} | {}/{} / {}/{} | {} | {} |\n", task, rx.size(), ry.size(), dx, lx, dy,
+                              ly, p_text, word));
       }
       std::string word = judged == 2 && reproduced == 2 ? "reproduced" : "not reproduced";
       if (word != "reproduced" && judged < 2) word = "incomplete";
       for (const auto& t : per_task)
         if (word != "reproduced" && t["verdict"].get<std::string>().rfind("incomplete", 0) == 0) word = "incomplete";
-      md.append(fmt::format("\n**{}**: reproduced on {} of {} tasks; the rule needs both.\n", word, reproduced, judged));
+      md.append(
+          fmt::format("\n**{}**: reproduced on {} of {} tasks; the rule needs both.\n", word, reproduced, judged));
       r.json["claim3"] = {{"per_task", per_task}, {"tasks_reproduced", reproduced}, {"verdict", word}};
     }
 
@@ -304,13 +325,20 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
         const bool late_swap = s.last_swap >= s.total_timesteps - s.total_timesteps / 3;
         const bool is_stuck = !s.failed && final_of(s) < 0.5 * best && !late_swap;
         stuck += is_stuck;
-        seeds.push_back({{"seed", s.seed}, {"failed", s.failed}, {"final", final_of(s)}, {"last_swap", s.last_swap}, {"stuck", is_stuck}});
+        seeds.push_back({{"seed", s.seed},
+                         {"failed", s.failed},
+                         {"final", final_of(s)},
+                         {"last_swap", s.last_swap},
+                         {"stuck", is_stuck}});
         md.append(fmt::format("| {} | {} | {:.1f} | {} | {} |\n", s.seed, s.failed ? "yes" : "no", final_of(s),
                               s.last_swap < 0 ? "none" : std::to_string(s.last_swap), is_stuck ? "yes" : "no"));
       }
-      const std::string word = stuck > 0 ? "reproduced" : xs->size() < planned_seeds ? fmt::format("incomplete ({} of {} seeds)", xs->size(), planned_seeds) : "not shown";
-      md.append(fmt::format("\n**{}**: {} stuck seed(s); the best seed ends at {:.1f}, half of it is {:.1f}.\n", word, stuck, best,
-                            0.5 * best));
+      const std::string word = stuck > 0 ? "reproduced"
+                               : xs->size() < planned_seeds
+                                   ? fmt::format("incomplete ({} of {} seeds)", xs->size(), planned_seeds)
+                                   : "not shown";
+      md.append(fmt::format("\n**{}**: {} stuck seed(s); the best seed ends at {:.1f}, half of it is {:.1f}.\n", word,
+                            stuck, best, 0.5 * best));
       r.json["claim4"] = {{"seeds", seeds}, {"best_final", best}, {"stuck", stuck}, {"verdict", word}};
     }
 
@@ -328,30 +356,38 @@ ClaimsReport judge_claims(const Experiment& e, const Facts& f, std::size_t plann
     if (xs && ys) {
       const Comparison c{"P(final at 0.2 > final at 0.9)", finals, true};
       const TaskRow row = compare_on_task(c, "Ant", *xs, *ys, planned_seeds);
-      const std::string shows = fmt::format("mean final target {} / {}", mean_text(each(*xs, final_of)), mean_text(each(*ys, final_of)));
-      md.append(fmt::format("## Claim 5b: on Ant, a lower confidence helps C-TD3\n\n"
-                            "| task | seeds {} / figure3's ctd3 | what the seeds show | {} [95% CI] | verdict | without failed seeds |\n"
-                            "|---|---|---|---|---|---|\n| Ant | {} |\n\n**{}**\n",
-                            x, c.statistic, [&] {
-                              const auto bar = row.cells.find(" | ");
-                              return row.cells.substr(0, bar) + " | " + shows + " | " + row.cells.substr(bar + 3);
-                            }(), row.word));
+      const std::string shows =
+          fmt::format("mean final target {} / {}", mean_text(each(*xs, final_of)), mean_text(each(*ys, final_of)));
+      md.append(fmt::format(
+          "## Claim 5b: on Ant, a lower confidence helps C-TD3\n\n"
+          "| task | seeds {} / figure3's ctd3 | what the seeds show | {} [95% CI] | verdict | without failed seeds |\n"
+          "|---|---|---|---|---|---|\n| Ant | {} |\n\n**{}**\n",
+          x, c.statistic,
+          [&] {
+            const auto bar = row.cells.find(" | ");
+            return row.cells.substr(0, bar) + " | " + shows + " | " + row.cells.substr(bar + 3);
+          }(),
+          row.word));
       r.json["claim5b"] = row.json;
       r.json["claim5b"]["shows"] = shows;
     }
   }
   if (!md.empty())
-    r.markdown = "# " + e.name + ": the paper's claims, judged by the rules of chapter 10\n\n"
-                 "C-TD3 stands for its target actor, TD3 for its online actor. P is the probability of improvement (10.3) "
-                 "with its 95% stratified bootstrap interval (10.2); a verdict is *reproduced* when the interval excludes 0.5 "
-                 "on the claimed side, *opposite* when it excludes 0.5 on the other, *not shown* otherwise.\n\n" + md;
+    r.markdown =
+        "# " + e.name +
+        ": the paper's claims, judged by the rules of chapter 10\n\n"
+        "C-TD3 stands for its target actor, TD3 for its online actor. P is the probability of improvement (10.3) "
+        "with its 95% stratified bootstrap interval (10.2); a verdict is *reproduced* when the interval excludes 0.5 "
+        "on the claimed side, *opposite* when it excludes 0.5 on the other, *not shown* otherwise.\n\n" +
+        md;
   return r;
 }
 
 std::string power_table(int seeds, int trials, std::uint64_t seed) {
   rl::Rng rng = rl::Rng::stream(seed, "power");
-  std::string md = fmt::format("| shift d (standard deviations) | true P(X > Y) | one task: reproduced | one task: opposite | "
-                               "all six tasks reproduced | at least four of six |\n|---|---|---|---|---|---|\n");
+  std::string md = fmt::format(
+      "| shift d (standard deviations) | true P(X > Y) | one task: reproduced | one task: opposite | "
+      "all six tasks reproduced | at least four of six |\n|---|---|---|---|---|---|\n");
   for (const double d : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0}) {
     int yes = 0, opposite = 0;
     for (int t = 0; t < trials; ++t) {
@@ -364,7 +400,9 @@ std::string power_table(int seeds, int trials, std::uint64_t seed) {
     }
     const double p = static_cast<double>(yes) / trials;
     double four = 0;  // binomial: at least 4 of 6 independent tasks
-    for (int k = 4; k <= 6; ++k) four += std::tgamma(7.0) / (std::tgamma(k + 1.0) * std::tgamma(7.0 - k)) * std::pow(p, k) * std::pow(1 - p, 6 - k);
+    for (int k = 4; k <= 6; ++k)
+      four +=
+          std::tgamma(7.0) / (std::tgamma(k + 1.0) * std::tgamma(7.0 - k)) * std::pow(p, k) * std::pow(1 - p, 6 - k);
     md.append(fmt::format("| {:.1f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", d, 0.5 * std::erfc(-d / 2.0),
                           p, static_cast<double>(opposite) / trials, std::pow(p, 6), four));
   }

@@ -132,13 +132,14 @@ std::string curve_csv(const Group& g) {
 }
 
 // Runs gnuplot on figures/SCRIPT with the variables given; a missing gnuplot is a note, not an error.
-void plot(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars, const fs::path& png) {
+void plot(const std::string& script, const std::vector<std::pair<std::string, std::string>>& vars,
+          const fs::path& png) {
   std::string e;
   for (const auto& [k, v] : vars) e.append(fmt::format("{}='{}'; ", k, v));
   e.append(fmt::format("png='{}'", png.string()));
   const fs::path source = fs::path(RL_SOURCE_DIR);
-  const rl::CommandOutput r = rl::run_command(fmt::format("cd {} && gnuplot -e {} figures/{}", rl::shell_quote(source.string()),
-                                                          rl::shell_quote(e), script));
+  const rl::CommandOutput r = rl::run_command(
+      fmt::format("cd {} && gnuplot -e {} figures/{}", rl::shell_quote(source.string()), rl::shell_quote(e), script));
   if (r.status != 0) {  // gnuplot's message: its last non-empty line says what went wrong
     std::istringstream in(r.text);
     std::string line, why;
@@ -166,7 +167,8 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
       return;
     }
     if (label == run.variant) ++complete;
-    auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.label == label && x.task == run.task; });
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const Group& x) { return x.label == label && x.task == run.task; });
     if (g == groups.end()) g = groups.insert(groups.end(), Group{label, run.configuration, run.task, {}, {}});
     g->seeds.push_back(read_run(run, e.failure_level(run.task)));
     g->dirs.push_back(run.dir);
@@ -180,21 +182,31 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
                                                               : load_experiment(used);
     u.name = used;
     for (const auto& run : plan(u, scale, root))
-      if (std::find(e.tasks.begin(), e.tasks.end(), run.task) != e.tasks.end() && (only.empty() || run.configuration == only))
+      if (std::find(e.tasks.begin(), e.tasks.end(), run.task) != e.tasks.end() &&
+          (only.empty() || run.configuration == only))
         add(run, used + "/" + run.variant);
   }
 
-  nlohmann::json results = {{"experiment", e.name}, {"scale", scale}, {"runs_planned", runs.size()},
-                            {"runs_complete", complete}, {"missing", missing},
-                            {"statistics", {{"bootstrap_resamples", kResamples}, {"bootstrap_seed", kSeed},
-                                            {"confidence", kConfidence}, {"table1_last_episodes", kLastEpisodes},
-                                            {"table1_ddof", kDdof}, {"final", "the mean return of the last evaluation"}}}};
-  std::string final_md = "| variant | task | seeds | failed (10.9) | final online, mean [95% CI] | final target, mean [95% CI] | "
-                         "drops online | drops target |\n|---|---|---|---|---|---|---|---|\n";
+  nlohmann::json results = {{"experiment", e.name},
+                            {"scale", scale},
+                            {"runs_planned", runs.size()},
+                            {"runs_complete", complete},
+                            {"missing", missing},
+                            {"statistics",
+                             {{"bootstrap_resamples", kResamples},
+                              {"bootstrap_seed", kSeed},
+                              {"confidence", kConfidence},
+                              {"table1_last_episodes", kLastEpisodes},
+                              {"table1_ddof", kDdof},
+                              {"final", "the mean return of the last evaluation"}}}};
+  std::string final_md =
+      "| variant | task | seeds | failed (10.9) | final online, mean [95% CI] | final target, mean [95% CI] | "
+      "drops online | drops target |\n|---|---|---|---|---|---|---|---|\n";
   std::string final_csv = "variant,task,seeds,failed,final_online,final_online_low,final_online_high,final_target,"
                           "final_target_low,final_target_high,drops_online,drops_target\n";
-  std::string table1_md = "| variant | task | seeds | max per-seed std, last 100 training episodes (ours) | the paper's | "
-                          "mean per-seed std [95% t interval] |\n|---|---|---|---|---|---|\n";
+  std::string table1_md =
+      "| variant | task | seeds | max per-seed std, last 100 training episodes (ours) | the paper's | "
+      "mean per-seed std [95% t interval] |\n|---|---|---|---|---|---|\n";
   std::string table1_csv = "variant,task,seeds,max_std,paper,mean_std,mean_std_low,mean_std_high\n";
   nlohmann::json per_group = nlohmann::json::array();
   // configuration -> task -> the finals of the actor it stands for; all seeds, and without failed seeds
@@ -220,21 +232,29 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
       drops_tg += d_tg;
       if (s.failed) failed_seeds.append(failed_seeds.empty() ? "" : " ").append(std::to_string(s.seed));
       failed += s.failed;
-      seed_list.push_back({{"seed", s.seed}, {"final_online", final_on.back()},
-                           {"final_target", has_target ? nlohmann::json(final_tg.back()) : nlohmann::json()},
-                           {"best_online", s.online.empty() ? 0.0 : *std::max_element(s.online.begin(), s.online.end())},
-                           {"std_last_training_episodes", rl::stats::per_seed_std(train.back(), kLastEpisodes, kDdof)},
-                           {"drops_online", d_on}, {"drops_target", d_tg}, {"diverged", s.diverged}, {"failed", s.failed},
-                           {"last_swap", s.last_swap >= 0 ? nlohmann::json(s.last_swap) : nlohmann::json()}});
+      seed_list.push_back(
+          {{"seed", s.seed},
+           {"final_online", final_on.back()},
+           {"final_target", has_target ? nlohmann::json(final_tg.back()) : nlohmann::json()},
+           {"best_online", s.online.empty() ? 0.0 : *std::max_element(s.online.begin(), s.online.end())},
+           {"std_last_training_episodes", rl::stats::per_seed_std(train.back(), kLastEpisodes, kDdof)},
+           {"drops_online", d_on},
+           {"drops_target", d_tg},
+           {"diverged", s.diverged},
+           {"failed", s.failed},
+           {"last_swap", s.last_swap >= 0 ? nlohmann::json(s.last_swap) : nlohmann::json()}});
     }
     const auto on_ci = rl::stats::bootstrap_mean(final_on, kConfidence, kResamples, kSeed);
     const bool targets = std::all_of(final_tg.begin(), final_tg.end(), [](double v) { return std::isfinite(v); });
-    const auto tg_ci = targets ? rl::stats::bootstrap_mean(final_tg, kConfidence, kResamples, kSeed) : rl::stats::Interval{};
+    const auto tg_ci =
+        targets ? rl::stats::bootstrap_mean(final_tg, kConfidence, kResamples, kSeed) : rl::stats::Interval{};
     const double max_std = rl::stats::max_over_seeds(train, kLastEpisodes, kDdof);
     const auto std_ci = rl::stats::per_seed_std_interval(train, kLastEpisodes, kDdof, kConfidence);
     const bool own = g.label.find('/') == std::string::npos;
-    const double paper = own && e.paper_table1.count(g.configuration) && e.paper_table1.at(g.configuration).count(g.task)
-                             ? e.paper_table1.at(g.configuration).at(g.task) : std::nan("");
+    const double paper =
+        own && e.paper_table1.count(g.configuration) && e.paper_table1.at(g.configuration).count(g.task)
+            ? e.paper_table1.at(g.configuration).at(g.task)
+            : std::nan("");
     // The actor each algorithm stands for: Conservative TD3's target (the one it trusts), TD3's online.
     const bool reports_target = targets && g.configuration.rfind("ctd3", 0) == 0;
     if (own) (without_failed ? finals_ok : finals)[g.configuration][g.task] = reports_target ? final_tg : final_on;
@@ -245,27 +265,37 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
                                                    rl::stats::per_seed_std(train[k], kLastEpisodes, kDdof), s.failed,
                                                    s.last_swap, s.total_timesteps});
       }
-    per_group.push_back({{"variant", g.label}, {"configuration", g.configuration}, {"task", g.task},
-                         {"seeds_included", without_failed ? "without failed" : "all"}, {"threshold", threshold},
-                         {"failure_level", e.failure_level(g.task)}, {"failed", failed}, {"seeds", seed_list},
+    per_group.push_back({{"variant", g.label},
+                         {"configuration", g.configuration},
+                         {"task", g.task},
+                         {"seeds_included", without_failed ? "without failed" : "all"},
+                         {"threshold", threshold},
+                         {"failure_level", e.failure_level(g.task)},
+                         {"failed", failed},
+                         {"seeds", seed_list},
                          {"final_online", interval_json(on_ci)},
-                         {"final_target", targets ? interval_json(tg_ci) : nlohmann::json()}, {"table1_max_std", max_std},
+                         {"final_target", targets ? interval_json(tg_ci) : nlohmann::json()},
+                         {"table1_max_std", max_std},
                          {"table1_paper", std::isfinite(paper) ? nlohmann::json(paper) : nlohmann::json()},
-                         {"mean_std", interval_json(std_ci)}, {"drops_online", drops_on}, {"drops_target", drops_tg}});
-    final_md.append(fmt::format("| {} | {} | {} | {} | {} [{}, {}] | {} | {} | {} |\n", label, g.task, g.seeds.size(),
-                                failed ? fmt::format("{} (seed {})", failed, failed_seeds) : "0",
-                                fixed(on_ci.estimate), fixed(on_ci.low), fixed(on_ci.high),
-                                targets ? fmt::format("{} [{}, {}]", fixed(tg_ci.estimate), fixed(tg_ci.low), fixed(tg_ci.high)) : "-",
-                                drops_on, targets ? std::to_string(drops_tg) : "-"));
-    final_csv.append(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", label, g.task, g.seeds.size(), failed, on_ci.estimate,
-                                 on_ci.low, on_ci.high, targets ? fmt::format("{}", tg_ci.estimate) : "",
-                                 targets ? fmt::format("{}", tg_ci.low) : "", targets ? fmt::format("{}", tg_ci.high) : "",
-                                 drops_on, targets ? std::to_string(drops_tg) : ""));
+                         {"mean_std", interval_json(std_ci)},
+                         {"drops_online", drops_on},
+                         {"drops_target", drops_tg}});
+    final_md.append(fmt::format(
+        "| {} | {} | {} | {} | {} [{}, {}] | {} | {} | {} |\n", label, g.task, g.seeds.size(),
+        failed ? fmt::format("{} (seed {})", failed, failed_seeds) : "0", fixed(on_ci.estimate), fixed(on_ci.low),
+        fixed(on_ci.high),
+        targets ? fmt::format("{} [{}, {}]", fixed(tg_ci.estimate), fixed(tg_ci.low), fixed(tg_ci.high)) : "-",
+        drops_on, targets ? std::to_string(drops_tg) : "-"));
+    final_csv.append(fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{},{}\n", label, g.task, g.seeds.size(), failed, on_ci.estimate, on_ci.low,
+        on_ci.high, targets ? fmt::format("{}", tg_ci.estimate) : "", targets ? fmt::format("{}", tg_ci.low) : "",
+        targets ? fmt::format("{}", tg_ci.high) : "", drops_on, targets ? std::to_string(drops_tg) : ""));
     table1_md.append(fmt::format("| {} | {} | {} | {} | {} | {} [{}, {}] |\n", label, g.task, g.seeds.size(),
-                                 fixed(max_std, 2), std::isfinite(paper) ? fixed(paper, 0) : "-", fixed(std_ci.estimate, 2),
-                                 fixed(std_ci.low, 2), fixed(std_ci.high, 2)));
+                                 fixed(max_std, 2), std::isfinite(paper) ? fixed(paper, 0) : "-",
+                                 fixed(std_ci.estimate, 2), fixed(std_ci.low, 2), fixed(std_ci.high, 2)));
     table1_csv.append(fmt::format("{},{},{},{},{},{},{},{}\n", label, g.task, g.seeds.size(), max_std,
-                                  std::isfinite(paper) ? fmt::format("{}", paper) : "", std_ci.estimate, std_ci.low, std_ci.high));
+                                  std::isfinite(paper) ? fmt::format("{}", paper) : "", std_ci.estimate, std_ci.low,
+                                  std_ci.high));
   };
   for (const auto& g : groups) {
     summarize(g, false);
@@ -282,13 +312,15 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     for (const auto& s : g.seeds)
       if (s.failed) failed_names.append(failed_names.empty() ? "" : " ").append(fmt::format("seed{}", s.seed));
     if (!failed_names.empty())
-      rl::write_file_atomic(out / "curves" / fmt::format("{}_{}_failed.txt", file_label(g.label), g.task), failed_names + "\n");
+      rl::write_file_atomic(out / "curves" / fmt::format("{}_{}_failed.txt", file_label(g.label), g.task),
+                            failed_names + "\n");
     // The swap tests of Conservative TD3 (Figure 4a-c): step, seed, each actor's std, the difference of the means.
     if (fs::exists(g.dirs.front() / "swaps.csv")) {
       std::string swaps = "step,seed,std_online,std_target,mean_difference\n";
       for (std::size_t k = 0; k < g.dirs.size(); ++k)
         for (const auto& row : read_csv(g.dirs[k] / "swaps.csv"))
-          swaps.append(fmt::format("{},{},{},{},{}\n", row.at("step"), g.seeds[k].seed, row.at("std_online"), row.at("std_target"),
+          swaps.append(fmt::format("{},{},{},{},{}\n", row.at("step"), g.seeds[k].seed, row.at("std_online"),
+                                   row.at("std_target"),
                                    std::stod(row.at("mean_online")) - std::stod(row.at("mean_target"))));
       rl::write_file_atomic(out / "curves" / fmt::format("swaps_{}_{}.csv", file_label(g.label), g.task), swaps);
     }
@@ -303,8 +335,10 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     rl::stats::Groups x, y;
     nlohmann::json per_task = nlohmann::json::object();
     for (const auto& task : e.tasks) {
-      const auto* xs = f["ctd3"].count(task) ? &f["ctd3"][task] : (finals["ctd3"].count(task) ? &finals["ctd3"][task] : nullptr);
-      const auto* ys = f["td3"].count(task) ? &f["td3"][task] : (finals["td3"].count(task) ? &finals["td3"][task] : nullptr);
+      const auto* xs =
+          f["ctd3"].count(task) ? &f["ctd3"][task] : (finals["ctd3"].count(task) ? &finals["ctd3"][task] : nullptr);
+      const auto* ys =
+          f["td3"].count(task) ? &f["td3"][task] : (finals["td3"].count(task) ? &finals["td3"][task] : nullptr);
       if (!xs || !ys) continue;
       x.push_back(*xs);
       y.push_back(*ys);
@@ -313,7 +347,8 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     if (x.empty()) return nullptr;
     return {{"what", "P(final of C-TD3's target actor > final of TD3's online actor), averaged over tasks"},
             {"per_task", per_task},
-            {"overall", interval_json(rl::stats::probability_of_improvement_interval(x, y, kConfidence, kResamples, kSeed))}};
+            {"overall",
+             interval_json(rl::stats::probability_of_improvement_interval(x, y, kConfidence, kResamples, kSeed))}};
   };
   if (auto p = improvement(finals); !p.is_null()) results["probability_of_improvement"] = p;
   // Without failed seeds: a task with no failed seed keeps all of its seeds.
@@ -337,10 +372,12 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     std::string profile_csv = "tau";
     std::vector<std::vector<double>> profiles;
     nlohmann::json aggregate = nlohmann::json::object();
-    aggregate_md = "| configuration | tasks | runs | IQM of normalised finals [95% stratified bootstrap CI] | mean [95% CI] |\n"
-                   "|---|---|---|---|---|\n";
+    aggregate_md =
+        "| configuration | tasks | runs | IQM of normalised finals [95% stratified bootstrap CI] | mean [95% CI] |\n"
+        "|---|---|---|---|---|\n";
     // All seeds, then (where some failed) without the failed seeds: a task with none failed keeps all.
-    std::vector<std::pair<std::string, std::map<std::string, std::map<std::string, std::vector<double>>>>> views = {{"", finals}};
+    std::vector<std::pair<std::string, std::map<std::string, std::map<std::string, std::vector<double>>>>> views = {
+        {"", finals}};
     if (!finals_ok.empty()) {
       auto merged = finals;
       for (const auto& [config, per_task] : finals_ok)
@@ -359,7 +396,8 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
         all.insert(all.end(), normalized.back().begin(), normalized.back().end());
       }
       if (normalized.empty()) continue;
-      const auto iqm = rl::stats::stratified_bootstrap(normalized, rl::stats::pooled_interquartile_mean, kConfidence, kResamples, kSeed);
+      const auto iqm = rl::stats::stratified_bootstrap(normalized, rl::stats::pooled_interquartile_mean, kConfidence,
+                                                       kResamples, kSeed);
       const auto mean = rl::stats::stratified_bootstrap(
           normalized, [](const rl::stats::Groups& g) {
             std::vector<double> pooled;
@@ -381,8 +419,10 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
       for (const auto& p : profiles) profile_csv.append(fmt::format(",{}", p[k]));
       profile_csv.append("\n");
     }
-    results["aggregate"] = {{"normalization", "(final - random policy mean) / (published TD3 at 1M - random policy mean), per task"},
-                            {"taus", taus}, {"configurations", aggregate}};
+    results["aggregate"] = {
+        {"normalization", "(final - random policy mean) / (published TD3 at 1M - random policy mean), per task"},
+        {"taus", taus},
+        {"configurations", aggregate}};
     rl::write_file_atomic(out / "aggregate.md", aggregate_md);
     rl::write_file_atomic(out / "curves" / "performance_profile.csv", profile_csv);
   }
@@ -398,7 +438,8 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
   for (const auto& g : groups)
     if (std::find(label_list.begin(), label_list.end(), file_label(g.label)) == label_list.end())
       label_list.push_back(file_label(g.label));
-  const std::string tasks = fmt::format("{}", fmt::join(e.tasks, " ")), labels = fmt::format("{}", fmt::join(label_list, " "));
+  const std::string tasks = fmt::format("{}", fmt::join(e.tasks, " ")),
+                    labels = fmt::format("{}", fmt::join(label_list, " "));
   const std::string curves = (out / "curves").string();
   if (e.name == "ablation") {
     // Figures 6-11: one per (evaluation frequency, episodes), the four confidences in each.
@@ -407,8 +448,12 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
         std::string these;
         for (const auto& c : e.grid.at(2).values)
           these.append(these.empty() ? "" : " ").append(fmt::format("ctd3-f{}-n{}-c{}", f, n, c));
-        plot("ch10_curves.gp", {{"curves", curves}, {"tasks", tasks}, {"labels", these}, {"actors", "target"},
-                                {"heading", fmt::format("Conservative TD3 on Hopper, a test every {} steps on {} episodes", f, n)}},
+        plot("ch10_curves.gp",
+             {{"curves", curves},
+              {"tasks", tasks},
+              {"labels", these},
+              {"actors", "target"},
+              {"heading", fmt::format("Conservative TD3 on Hopper, a test every {} steps on {} episodes", f, n)}},
              out / fmt::format("ablation_f{}_n{}.png", f, n));
       }
   } else if (e.name == "figure4") {
@@ -419,8 +464,13 @@ int collect(const Experiment& e, const std::string& scale, const fs::path& root)
     if (!e.normalization_reference.empty())
       plot("ch10_profile.gp", {{"curves", curves}}, out / "performance_profile.png");
     if (e.name == "figure3")
-      plot("ch10_curves.gp", {{"curves", curves}, {"tasks", tasks}, {"labels", labels}, {"actors", "online target"},
-                              {"heading", "Figure 12: the online and the target actor (means over seeds)"}, {"means_only", "1"}},
+      plot("ch10_curves.gp",
+           {{"curves", curves},
+            {"tasks", tasks},
+            {"labels", labels},
+            {"actors", "online target"},
+            {"heading", "Figure 12: the online and the target actor (means over seeds)"},
+            {"means_only", "1"}},
            out / "figure12.png");
   }
 

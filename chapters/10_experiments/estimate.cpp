@@ -67,7 +67,8 @@ std::vector<Estimate> estimate(const std::vector<Run>& runs, const fs::path& bin
   try {
     table = toml::parse(read_ascii_toml(file), file.string());
   } catch (const toml::parse_error& e) {
-    throw rl::UsageError(fmt::format("{}: {} (run bash scripts/throughput.sh to measure it)", file.string(), e.description()));
+    throw rl::UsageError(
+        fmt::format("{}: {} (run bash scripts/throughput.sh to measure it)", file.string(), e.description()));
   }
   std::vector<Estimate> out;
   for (const auto& run : runs) {

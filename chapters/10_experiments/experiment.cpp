@@ -98,7 +98,8 @@ void merge(Settings& into, const Settings& from) {
 // `s` as a shell word: unquoted when it is made of safe characters only.
 std::string shell_word(const std::string& s) {
   const bool safe = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_./,=:+-").find(c) != std::string_view::npos;
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("_./,=:+-").find(c) != std::string_view::npos;
   });
   return safe ? s : rl::shell_quote(s);
 }
@@ -152,7 +153,8 @@ std::string read_ascii_toml(const fs::path& file) {
   int line = 1, column = 1;
   for (const char c : text) {
     if (static_cast<unsigned char>(c) >= 0x80)
-      throw rl::UsageError(fmt::format("{}:{}:{}: a non-ASCII character; allowed: ASCII only", file.string(), line, column));
+      throw rl::UsageError(
+          fmt::format("{}:{}:{}: a non-ASCII character; allowed: ASCII only", file.string(), line, column));
     if (c == '\n') ++line, column = 1;
     else ++column;
   }
@@ -165,10 +167,12 @@ Experiment load_experiment_file(const fs::path& file) {
   try {
     doc = toml::parse(read_ascii_toml(file), file.string());
   } catch (const toml::parse_error& e) {
-    throw rl::UsageError(fmt::format("{}:{}: not valid TOML: {}", file.string(), e.source().begin.line, e.description()));
+    throw rl::UsageError(
+        fmt::format("{}:{}: not valid TOML: {}", file.string(), e.source().begin.line, e.description()));
   }
-  r.only(doc, "", {"title", "paper", "uses", "tasks", "configuration", "grid", "thresholds", "paper_table1", "normalization",
-                  "failure", "published_td3", "scales"});
+  r.only(doc, "",
+         {"title", "paper", "uses", "tasks", "configuration", "grid", "thresholds", "paper_table1", "normalization",
+          "failure", "published_td3", "scales"});
   Experiment e;
   e.name = file.stem().string();
   e.title = r.text(doc.get("title"), "title");
@@ -223,7 +227,8 @@ Experiment load_experiment_file(const fs::path& file) {
   if (const toml::node* paper = doc.get("paper_table1"))
     for (const auto& [config, values] : r.table(paper, "paper_table1"))
       for (const auto& [task, value] : r.table(&values, "paper_table1." + std::string(config.str()))) {
-        if (!value.is_number()) r.fail("paper_table1." + std::string(config.str()) + "." + std::string(task.str()), "not a number");
+        if (!value.is_number())
+          r.fail("paper_table1." + std::string(config.str()) + "." + std::string(task.str()), "not a number");
         e.paper_table1[std::string(config.str())][std::string(task.str())] = *value.value<double>();
       }
 
@@ -266,7 +271,8 @@ Experiment load_experiment_file(const fs::path& file) {
       r.only(entry, where, {"steps", "mean"});
       const toml::node* steps = entry.get("steps");
       const toml::node* mean = entry.get("mean");
-      if (!steps || !steps->is_integer() || *steps->value<std::int64_t>() <= 0) r.fail(where + ".steps", "missing or not an integer > 0");
+      if (!steps || !steps->is_integer() || *steps->value<std::int64_t>() <= 0)
+        r.fail(where + ".steps", "missing or not an integer > 0");
       if (!mean || !mean->is_number()) r.fail(where + ".mean", "missing or not a number");
       e.published_td3[std::string(task.str())] = {*steps->value<std::int64_t>(), *mean->value<double>()};
     }
@@ -309,12 +315,14 @@ Experiment load_experiment_file(const fs::path& file) {
                          [&n = cname](const Configuration& c) { return c.name == n.str(); }))
           r.fail(w, "no configuration of that name");
         r.only(r.table(&cnode, w), w, {"settings"});
-        s.configuration_settings[std::string(cname.str())] = r.settings(cnode.as_table()->get("settings"), w + ".settings");
+        s.configuration_settings[std::string(cname.str())] =
+            r.settings(cnode.as_table()->get("settings"), w + ".settings");
       }
     if (const toml::node* grid = t.get("grid"))
       for (const auto& [setting, values] : r.table(grid, where + ".grid")) {
         const std::string w = where + ".grid." + std::string(setting.str());
-        auto axis = std::find_if(e.grid.begin(), e.grid.end(), [&s = setting](const GridAxis& a) { return a.setting == s.str(); });
+        auto axis = std::find_if(e.grid.begin(), e.grid.end(),
+                                 [&s = setting](const GridAxis& a) { return a.setting == s.str(); });
         if (axis == e.grid.end()) r.fail(w, "not a setting of the [[grid]]");
         if (!values.is_array() || values.as_array()->size() != axis->values.size())
           r.fail(w, fmt::format("needs a list of {} values, one for each of the grid's", axis->values.size()));
@@ -332,7 +340,8 @@ std::vector<Run> plan(const Experiment& e, const std::string& scale, const fs::p
     throw rl::UsageError(fmt::format("--scale {}: unknown scale; allowed: {}", scale, fmt::join(names, ", ")));
   const auto found = e.scales.find(scale);
   if (found == e.scales.end())
-    throw rl::UsageError(fmt::format("experiment {} has no scale {} (its file has no [scales.{}])", e.name, scale, scale));
+    throw rl::UsageError(
+        fmt::format("experiment {} has no scale {} (its file has no [scales.{}])", e.name, scale, scale));
   const Scale& s = found->second;
   // A grid of many axes multiplies fast: refuse a sweep no machine would run before building it.
   constexpr std::size_t kMaxRuns = 100000;
@@ -383,7 +392,8 @@ std::vector<Run> plan(const Experiment& e, const std::string& scale, const fs::p
           if (s.configuration_settings.count(c.name)) merge(run.settings, s.configuration_settings.at(c.name));
           merge(run.settings, points[p]);
           run.dir = root / e.name / scale / c.algorithm / task / run.variant / ("seed" + std::to_string(seed));
-          run.args = {"--task", task, "--seed", std::to_string(seed), "--total-timesteps", std::to_string(run.total_timesteps)};
+          run.args = {
+              "--task", task, "--seed", std::to_string(seed), "--total-timesteps", std::to_string(run.total_timesteps)};
           for (const auto& [key, value] : run.settings) {
             if (value == "true" || value == "false") {  // a switch: --name or --no-name
               run.args.push_back(value == "true" ? flag(key) : "--no-" + flag(key).substr(2));

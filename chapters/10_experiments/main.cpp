@@ -62,7 +62,8 @@ void add_common(CLI::App* app, Common& c) {
 
 int main(int argc, char** argv) {
   return rl::run_main("ch10_experiments", [&] {
-    CLI::App app("The paper's experiments (chapter 10): plan, run, watch and collect sweeps of runs", "ch10_experiments");
+    CLI::App app("The paper's experiments (chapter 10): plan, run, watch and collect sweeps of runs",
+                 "ch10_experiments");
     app.require_subcommand(1);
     app.get_formatter()->column_width(30);
 
@@ -78,9 +79,11 @@ int main(int argc, char** argv) {
     std::string backend = "local";
     int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     ch10::SlurmOptions slurm;
-    CLI::App* run = app.add_subcommand("run", "run the unfinished runs here (local) or submit them as a job array (slurm)");
+    CLI::App* run =
+        app.add_subcommand("run", "run the unfinished runs here (local) or submit them as a job array (slurm)");
     add_common(run, c);
-    run->add_option("--backend", backend, "local (this machine) or slurm (sbatch)")->check(CLI::IsMember({"local", "slurm"}))
+    run->add_option("--backend", backend, "local (this machine) or slurm (sbatch)")
+        ->check(CLI::IsMember({"local", "slurm"}))
         ->capture_default_str();
     run->add_option("--jobs", jobs, "local: runs at a time (default: the number of cores)")->check(CLI::Range(1, 1024))
         ->capture_default_str();
@@ -99,23 +102,28 @@ int main(int argc, char** argv) {
     run->add_option("--hours", local.hours,
                     "local: start a run only if, by its estimate (plan --estimate), it ends within this many hours")
         ->check(CLI::PositiveNumber);
-    run->add_flag("--dry-run", slurm.dry_run,
-                  "check every run's settings and print what would run (slurm: also write the scripts and print the sbatch "
-                  "commands); run and submit nothing");
+    run->add_flag(
+        "--dry-run", slurm.dry_run,
+        "check every run's settings and print what would run (slurm: also write the scripts and print the sbatch "
+        "commands); run and submit nothing");
 
-    CLI::App* status = app.add_subcommand("status", "each run: done, diverged, running, stopped, failed, interrupted or pending");
+    CLI::App* status =
+        app.add_subcommand("status", "each run: done, diverged, running, stopped, failed, interrupted or pending");
     add_common(status, c);
 
-    CLI::App* collect = app.add_subcommand("collect", "the experiment's tables, figures and results.json from its runs");
+    CLI::App* collect =
+        app.add_subcommand("collect", "the experiment's tables, figures and results.json from its runs");
     add_common(collect, c);
 
     fs::path export_to;
-    CLI::App* export_cmd = app.add_subcommand("export", "copy the complete runs' configs, summaries and CSV files (no checkpoints) to another root");
+    CLI::App* export_cmd = app.add_subcommand(
+        "export", "copy the complete runs' configs, summaries and CSV files (no checkpoints) to another root");
     add_common(export_cmd, c);
     export_cmd->add_option("--to", export_to, "the root to copy into, e.g. figures/data/ch10")->required();
 
     int power_seeds = 5, power_trials = 2000;
-    CLI::App* power = app.add_subcommand("power", "how often the claims' rule says \"reproduced\" for a true effect of d standard deviations");
+    CLI::App* power = app.add_subcommand(
+        "power", "how often the claims' rule says \"reproduced\" for a true effect of d standard deviations");
     power->add_option("--seeds", power_seeds, "seeds per algorithm")->check(CLI::Range(2, 100))->capture_default_str();
     power->add_option("--trials", power_trials, "simulated experiments per effect")->check(CLI::Range(10, 1000000))
         ->capture_default_str();

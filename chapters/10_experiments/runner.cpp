@@ -227,7 +227,8 @@ std::vector<Run> read_frozen_plan(const fs::path& sweep) {
       runs.push_back(std::move(r));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw rl::UsageError(fmt::format("{}: not a plan written by ch10_experiments ({}) (a corrupt file)", file.string(), e.what()));
+    throw rl::UsageError(
+        fmt::format("{}: not a plan written by ch10_experiments ({}) (a corrupt file)", file.string(), e.what()));
   }
   return runs;
 }
@@ -260,8 +261,8 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
     ++unfinished;
     if (o.selects(runs[i].seed)) pending.push_back(i);
   }
-  fmt::print("{} runs, {} complete, {} to run{}, {} at a time{}\n", runs.size(), runs.size() - unfinished, pending.size(),
-             o.seeds.empty() ? "" : fmt::format(" (seeds {})", fmt::join(o.seeds, ", ")), o.jobs,
+  fmt::print("{} runs, {} complete, {} to run{}, {} at a time{}\n", runs.size(), runs.size() - unfinished,
+             pending.size(), o.seeds.empty() ? "" : fmt::format(" (seeds {})", fmt::join(o.seeds, ", ")), o.jobs,
              o.hours > 0 ? fmt::format(", each only if its estimate ends within {} hours", o.hours) : "");
   std::fflush(stdout);
   const ForwardSignals forward;
@@ -304,8 +305,8 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
     else if (code != rl::kExitFinished && code != rl::kExitDiverged) ++failed;
     std::string why;
     if (code != rl::kExitFinished) why = ": " + last_line(log_file(sweep, run, ".log"));
-    fmt::print("[{}/{}] {} exit {} ({}) after {:.0f} s{}\n", done, started_count + pending.size(), run.dir.string(), code,
-               rl::exit_code_meaning(code), seconds, why);
+    fmt::print("[{}/{}] {} exit {} ({}) after {:.0f} s{}\n", done, started_count + pending.size(), run.dir.string(),
+               code, rl::exit_code_meaning(code), seconds, why);
     std::fflush(stdout);
   }
   left = unfinished - started_count + static_cast<std::size_t>(stopped) + static_cast<std::size_t>(failed);
@@ -318,7 +319,8 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
     return rl::kExitInternal;
   }
   if (!pending.empty())
-    fmt::print("{} runs not started: by their estimates they would not end within --hours {}\n", pending.size(), o.hours);
+    fmt::print("{} runs not started: by their estimates they would not end within --hours {}\n", pending.size(),
+               o.hours);
   return rl::kExitFinished;
 }
 

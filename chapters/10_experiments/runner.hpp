@@ -20,7 +20,8 @@
 namespace ch10 {
 
 // The folder of one experiment at one scale, and the files in it.
-std::filesystem::path sweep_dir(const std::filesystem::path& root, const std::string& experiment, const std::string& scale);
+std::filesystem::path sweep_dir(const std::filesystem::path& root, const std::string& experiment,
+                                const std::string& scale);
 std::filesystem::path log_file(const std::filesystem::path& sweep, const Run& run, const std::string& ext);
 
 // Copies the executables the plan needs into ROOT/bin (with REVISION) unless they are there, and
@@ -57,8 +58,8 @@ int run_local(const std::vector<Run>& runs, const std::filesystem::path& root, c
 // CSV files; not the checkpoints) and the sweep's experiment.toml into the same layout under `to`
 // (`to`/<experiment>/<scale>/...). A file there already with other bytes is refused (rl::UsageError):
 // an exported run does not change. Returns the number of runs newly exported.
-std::size_t export_runs(const std::vector<Run>& runs, const std::filesystem::path& root, const std::filesystem::path& sweep,
-                        const std::filesystem::path& to);
+std::size_t export_runs(const std::vector<Run>& runs, const std::filesystem::path& root,
+                        const std::filesystem::path& sweep, const std::filesystem::path& to);
 
 // One run's state.
 struct RunState {

@@ -72,10 +72,12 @@ exec {3} collect {0} --scale {1} --out {4}
   rl::write_file_atomic(dir / "collect.sbatch", collect);
 
   const std::string limit = o.max_parallel > 0 ? fmt::format("%{}", o.max_parallel) : "";
-  const std::string submit_array = sbatch_command(o, fmt::format(" --array=0-{}{}", runs - 1, limit), dir / "array.sbatch");
+  const std::string submit_array =
+      sbatch_command(o, fmt::format(" --array=0-{}{}", runs - 1, limit), dir / "array.sbatch");
   if (o.dry_run) {
-    fmt::print("{}\n{}\n", submit_array,
-               sbatch_command(o, " --kill-on-invalid-dep=yes --dependency=afterok:ARRAY_JOB_ID", dir / "collect.sbatch"));
+    fmt::print(
+        "{}\n{}\n", submit_array,
+        sbatch_command(o, " --kill-on-invalid-dep=yes --dependency=afterok:ARRAY_JOB_ID", dir / "collect.sbatch"));
     fmt::print("(dry run: scripts written to {}; nothing submitted)\n", dir.string());
     return 0;
   }

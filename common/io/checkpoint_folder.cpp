@@ -107,9 +107,10 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
     return "MANIFEST: not a checkpoint manifest (its first line is not 'rl-checkpoint N')";
   const int format = std::stoi(lines[0].substr(magic.size()));
   if (format > kFormat)
-    return fmt::format("MANIFEST: format {} is newer than this build reads (1 to {}); resume it with a newer build", format,
-                       kFormat);
-  if (format < 2) return fmt::format("MANIFEST: format {} has no manifest; this build reads 1 (none) to {}", format, kFormat);
+    return fmt::format("MANIFEST: format {} is newer than this build reads (1 to {}); resume it with a newer build",
+                       format, kFormat);
+  if (format < 2)
+    return fmt::format("MANIFEST: format {} has no manifest; this build reads 1 (none) to {}", format, kFormat);
   std::map<std::string, bool> listed;
   for (std::size_t k = 1; k < lines.size(); ++k) {
     const std::string& line = lines[k];
@@ -123,9 +124,12 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
     // A plain file name of this folder: a manifest edited by hand must not make --resume read
     // (or trust) a file elsewhere.
     if (name == kManifest || name == "." || name == ".." || name.size() > 255 ||
-        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") != std::string::npos)
-      return fmt::format("MANIFEST: '{}' is not the name of a file in the checkpoint; allowed: up to 255 letters, digits, "
-                         "'.', '_', '-'", name.substr(0, 300));
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
+            std::string::npos)
+      return fmt::format(
+          "MANIFEST: '{}' is not the name of a file in the checkpoint; allowed: up to 255 letters, digits, "
+          "'.', '_', '-'",
+          name.substr(0, 300));
     if (listed.count(name)) return fmt::format("MANIFEST: '{}' is listed twice", name);
     listed[name] = true;
     const fs::path f = checkpoint / name;
@@ -144,7 +148,8 @@ std::string CheckpointFolder::verify(const fs::path& checkpoint) {
   return "";
 }
 
-fs::path CheckpointFolder::latest_intact(std::int64_t& step, const std::function<void(const std::string&)>& warn) const {
+fs::path CheckpointFolder::latest_intact(std::int64_t& step,
+                                         const std::function<void(const std::string&)>& warn) const {
   step = -1;
   const auto all = checkpoints_in(dir_);
   std::string newest_problem;

@@ -149,7 +149,8 @@ void Cli::apply_preset(const std::string& name) {
     if (r.key != "preset") r.assign(base_defaults_.at(r.key));
   for (const auto& [key, value] : p->settings.items()) {
     const auto r = std::find_if(records_.begin(), records_.end(), [&k = key](const Record& x) { return x.key == k; });
-    if (r == records_.end()) throw std::logic_error("preset " + name + ": '" + key + "' is not a setting of " + program_);
+    if (r == records_.end())
+      throw std::logic_error("preset " + name + ": '" + key + "' is not a setting of " + program_);
     r->assign(value);
   }
 }

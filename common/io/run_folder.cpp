@@ -44,7 +44,8 @@ RunFolder RunFolder::open(const Cli& cli, const RunOptions& run, const std::file
                           int threads, const nlohmann::json& extra) {
   namespace fs = std::filesystem;
   if (run.dry_run)  // a program that forgot rl::exit_if_dry_run: never write a run under --dry-run
-    throw std::logic_error("--dry-run reached RunFolder::open; the program must call rl::exit_if_dry_run before its work");
+    throw std::logic_error(
+        "--dry-run reached RunFolder::open; the program must call rl::exit_if_dry_run before its work");
   (void)preflight(run, default_path);
   const fs::path path = run.out.empty() ? default_path : run.out;
   if (run.resume) return RunFolder(path, true);

@@ -35,8 +35,9 @@ CLI::Validator backend_check();             // for the --backend setting
 
 std::string onednn_version();  // e.g. "2.6.3"
 std::string onednn_isa();      // the instruction set oneDNN's kernels use on this CPU, e.g. "avx512_core"
-// A portable build (RL_PORTABLE) holds oneDNN to its ISA level on every machine (avx512_core or avx2). oneDNN fixes its ISA at
-// its first query, so this runs before any: matmul's first product and onednn_isa() call it.
+// A portable build (RL_PORTABLE) holds oneDNN to its ISA level on every machine (avx512_core or
+// avx2). oneDNN fixes its ISA at its first query, so this runs before any: matmul's first product
+// and onednn_isa() call it.
 void hold_onednn_isa();
 
 // {"nn": {"backend": ..., "onednn_version": ..., "onednn_isa": ..., "threads": 1}} for config.json.

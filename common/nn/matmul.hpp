@@ -12,8 +12,9 @@
 //   linear_forward(W, b, x, y, Activation::kRelu);           // y = relu(W x + b), fused on oneDNN
 //
 // All matrices are column-major float, contiguous within a column (a Matrix, a Map, leftCols of
-// one). The backend is one per process (nn/backend.hpp). A backend gives the same bits on every call for the same shapes,
-// the same build and the same CPU instruction set; the two backends round differently.
+// one). The backend is one per process (nn/backend.hpp). A backend gives the same bits on every
+// call for the same shapes, the same build and the same CPU instruction set; the two backends
+// round differently.
 // oneDNN builds one primitive per shape the first time it sees it and reuses it: a steady-state
 // step allocates nothing. Products with a single row or column (the critic's output layer,
 // acting on one observation) stay on Eigen under either backend: its matrix-vector kernels beat

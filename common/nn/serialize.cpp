@@ -74,7 +74,8 @@ void load_tensors(const std::filesystem::path& path, const std::vector<NamedTens
   // The fuzz build (tests/fuzz) reads on past a wrong checksum, so that its mutations reach the parser
   // behind it; every other build refuses the file here.
 #ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
-  if (stored != fnv1a64(bytes.data(), bytes.size() - 8)) r.fail("checksum mismatch: the file is corrupted or truncated");
+  if (stored != fnv1a64(bytes.data(), bytes.size() - 8))
+    r.fail("checksum mismatch: the file is corrupted or truncated");
 #endif
 
   // First pass: verify every name and shape, and remember where each tensor's data starts.
@@ -110,7 +111,8 @@ SavedNetwork network_from_name(const std::string& name, const Reader& r) {
   static const std::regex form(R"(^(.*)params\[([0-9]+(?:-[0-9]+)+); (relu|tanh|identity), (relu|tanh|identity)\]$)");
   std::smatch m;
   if (!std::regex_match(name, m, form))
-    r.fail(fmt::format("tensor '{}' is not a network's parameters (<prefix>params[<sizes>; <hidden>, <output>])", name));
+    r.fail(
+        fmt::format("tensor '{}' is not a network's parameters (<prefix>params[<sizes>; <hidden>, <output>])", name));
   auto activation = [](const std::string& a) {
     return a == "relu" ? Activation::kRelu : a == "tanh" ? Activation::kTanh : Activation::kIdentity;
   };
@@ -119,7 +121,8 @@ SavedNetwork network_from_name(const std::string& name, const Reader& r) {
   for (std::size_t start = 0; start <= list.size();) {
     const std::size_t end = std::min(list.find('-', start), list.size());
     const std::string size = list.substr(start, end - start);
-    if (size.size() > 6 || std::stoi(size) < 1) r.fail(fmt::format("tensor '{}' has a layer size outside 1..999999", name));
+    if (size.size() > 6 || std::stoi(size) < 1)
+      r.fail(fmt::format("tensor '{}' has a layer size outside 1..999999", name));
     sizes.push_back(std::stoi(size));
     start = end + 1;
   }
@@ -149,7 +152,8 @@ std::vector<NamedTensor> network_tensors(Mlp& net, const std::string& prefix) {
 }
 
 std::vector<NamedTensor> optimizer_tensors(Adam& adam, const std::string& prefix) {
-  return {tensor(prefix + "adam_m", adam.m()), tensor(prefix + "adam_v", adam.v()), scalar(prefix + "adam_t", adam.step_count())};
+  return {tensor(prefix + "adam_m", adam.m()), tensor(prefix + "adam_v", adam.v()),
+          scalar(prefix + "adam_t", adam.step_count())};
 }
 
 }  // namespace rl::nn

@@ -30,19 +30,23 @@ struct NamedTensor {
   Eigen::Index rows, cols;
   std::size_t bytes() const { return static_cast<std::size_t>(rows * cols) * (type == kFloat32 ? 4 : 8); }
 };
-inline NamedTensor tensor(std::string name, Vector& v) { return {std::move(name), NamedTensor::kFloat32, v.data(), v.size(), 1}; }
+inline NamedTensor tensor(std::string name, Vector& v) {
+  return {std::move(name), NamedTensor::kFloat32, v.data(), v.size(), 1};
+}
 inline NamedTensor tensor(std::string name, Matrix& m) {
   return {std::move(name), NamedTensor::kFloat32, m.data(), m.rows(), m.cols()};
 }
-inline NamedTensor scalar(std::string name, std::int64_t& x) { return {std::move(name), NamedTensor::kInt64, &x, 1, 1}; }
+inline NamedTensor scalar(std::string name, std::int64_t& x) {
+  return {std::move(name), NamedTensor::kInt64, &x, 1, 1};
+}
 
 void save_tensors(const std::filesystem::path& path, const std::vector<NamedTensor>& tensors);  // atomic
 // Throws std::runtime_error (message: path and problem) if the file does not match `tensors`.
 void load_tensors(const std::filesystem::path& path, const std::vector<NamedTensor>& tensors);
 
 // The tensors of a network ("<prefix>params[<sizes>; <hidden>, <output>]", e.g.
-// "critic.params[23-256-256-1; relu, identity]": the architecture is checked by name) and of an optimiser ("<prefix>adam_m", "<prefix>adam_v",
-// and its step count "<prefix>adam_t").
+// "critic.params[23-256-256-1; relu, identity]": the architecture is checked by name) and of an
+// optimiser ("<prefix>adam_m", "<prefix>adam_v", and its step count "<prefix>adam_t").
 std::vector<NamedTensor> network_tensors(Mlp& net, const std::string& prefix);
 std::vector<NamedTensor> optimizer_tensors(Adam& adam, const std::string& prefix);
 

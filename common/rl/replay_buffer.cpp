@@ -81,7 +81,8 @@ std::vector<nn::NamedTensor> ReplayBuffer::tensors() {
 }
 
 void ReplayBuffer::restore_extent(std::int64_t size, std::int64_t next) {
-  if (size < 0 || size > capacity_ || next < 0 || next >= std::max<std::int64_t>(capacity_, 1) || (size < capacity_ && next != size))
+  if (size < 0 || size > capacity_ || next < 0 || next >= std::max<std::int64_t>(capacity_, 1) ||
+      (size < capacity_ && next != size))
     throw std::runtime_error(fmt::format("replay buffer: a saved size {} and position {} do not fit capacity {}", size,
                                          next, capacity_));
   size_ = size;

@@ -134,7 +134,8 @@ Decision decide(const std::vector<double>& online, const std::vector<double>& ta
   const auto& table = criteria();
   const auto it = std::find_if(table.begin(), table.end(), [&](const auto& e) { return e.first == c.name; });
   if (it == table.end())
-    throw std::invalid_argument(fmt::format("unknown swap criterion '{}'; allowed: {}", c.name, fmt::join(criterion_names(), ", ")));
+    throw std::invalid_argument(
+        fmt::format("unknown swap criterion '{}'; allowed: {}", c.name, fmt::join(criterion_names(), ", ")));
   Decision d;
   d.criterion = c.name;
   d.online = summarize(online);

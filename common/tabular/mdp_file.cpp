@@ -79,7 +79,8 @@ Mdp load_text(const std::filesystem::path& path) {
   }
   if (!sized) throw UsageError(file + ": no transitions (see common/README.md for the format)");
   for (long s : terminal) {
-    if (s < 0 || s >= states) throw UsageError(fmt::format("{}: terminal state {} is not in 0..{}", file, s, states - 1));
+    if (s < 0 || s >= states)
+      throw UsageError(fmt::format("{}: terminal state {} is not in 0..{}", file, s, states - 1));
     m.terminal[static_cast<std::size_t>(s)] = true;
   }
   m.validate(file);
@@ -114,7 +115,8 @@ Mdp load_json(const std::filesystem::path& path) {
   };
   const long states = integer(j, "states", "states");
   const long actions = integer(j, "actions", "actions");
-  if (states <= 0 || states > kMaxStates) throw UsageError(fmt::format("{}: states: must be in 1..{}", file, kMaxStates));
+  if (states <= 0 || states > kMaxStates)
+    throw UsageError(fmt::format("{}: states: must be in 1..{}", file, kMaxStates));
   if (actions <= 0 || actions > kMaxActions)
     throw UsageError(fmt::format("{}: actions: must be in 1..{}", file, kMaxActions));
   Mdp m = sized_mdp(path, static_cast<int>(states), static_cast<int>(actions));
@@ -131,7 +133,8 @@ Mdp load_json(const std::filesystem::path& path) {
     const long next = integer(t, "next", field + ".next");
     const double prob = number(t, "prob", field + ".prob");
     const double reward = number(t, "reward", field + ".reward");
-    if (s < 0 || s >= states) throw UsageError(fmt::format("{}: {}.state: {} is not in 0..{}", file, field, s, states - 1));
+    if (s < 0 || s >= states)
+      throw UsageError(fmt::format("{}: {}.state: {} is not in 0..{}", file, field, s, states - 1));
     if (a < 0 || a >= actions)
       throw UsageError(fmt::format("{}: {}.action: {} is not in 0..{}", file, field, a, actions - 1));
     if (next < 0 || next >= states)

@@ -15,7 +15,8 @@ namespace {
 
 class Ant final : public MujocoTask {
  public:
-  explicit Ant(const TaskOptions& options) : MujocoTask({"Ant", "ant.xml", 111, 5, {0.1, VelocityNoise::normal}}, options) {
+  explicit Ant(const TaskOptions& options)
+      : MujocoTask({"Ant", "ant.xml", 111, 5, {0.1, VelocityNoise::normal}}, options) {
     torso_ = body_id("torso");
   }
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Ant>(*this); }

@@ -13,7 +13,8 @@ namespace {
 
 class Hopper final : public MujocoTask {
  public:
-  explicit Hopper(const TaskOptions& options) : MujocoTask({"Hopper", "hopper.xml", 11, 4, {0.005, VelocityNoise::uniform}}, options) {}
+  explicit Hopper(const TaskOptions& options)
+      : MujocoTask({"Hopper", "hopper.xml", 11, 4, {0.005, VelocityNoise::uniform}}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Hopper>(*this); }
 
   std::vector<std::string> observation_names() const override {
@@ -26,7 +27,9 @@ class Hopper final : public MujocoTask {
     r.terminated = ch05::hopper_terminated({data_->qpos, 6}, {data_->qvel, 6});
   }
   int observation_entries() const override { return model_->nq - 1 + model_->nv; }
-  void observe(double* obs) const override { observe_qpos_qvel(obs, 1, 10.0); }  // qpos without x, then qvel clipped to [-10, 10]
+  void observe(double* obs) const override {
+    observe_qpos_qvel(obs, 1, 10.0);
+  }  // qpos without x, then qvel clipped to [-10, 10]
 };
 
 }  // namespace

@@ -17,7 +17,8 @@ namespace {
 class InvertedDoublePendulum final : public MujocoTask {
  public:
   explicit InvertedDoublePendulum(const TaskOptions& options)
-      : MujocoTask({"InvertedDoublePendulum", "inverted_double_pendulum.xml", 11, 5, {0.1, VelocityNoise::normal}}, options) {
+      : MujocoTask({"InvertedDoublePendulum", "inverted_double_pendulum.xml", 11, 5, {0.1, VelocityNoise::normal}},
+                   options) {
     tip_ = site_id("tip");
   }
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<InvertedDoublePendulum>(*this); }

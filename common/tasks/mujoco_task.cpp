@@ -37,7 +37,11 @@ std::string task_model_dir() {
 }
 
 MujocoTask::MujocoTask(const Spec& spec, const TaskOptions& options)
-    : name_(spec.name), obs_dim_(spec.obs_dim), frame_skip_(spec.frame_skip), reset_noise_(spec.reset_noise), options_(options) {
+    : name_(spec.name),
+      obs_dim_(spec.obs_dim),
+      frame_skip_(spec.frame_skip),
+      reset_noise_(spec.reset_noise),
+      options_(options) {
   silence_mujoco_warnings();
   if (options_.max_episode_steps < 1)
     throw UsageError(fmt::format("{}: max_episode_steps must be >= 1, got {}", name_, options_.max_episode_steps));
@@ -232,8 +236,12 @@ void MujocoTask::checkpoint(CheckpointState& checkpoint) {
   checkpoint.on_save_and_load(
       [this, &st] {  // copy in place: the checkpoint holds pointers into the vectors
         const TaskState now = state();
-        for (auto [from, to] : {std::pair{&now.qpos, &st.s.qpos}, {&now.qvel, &st.s.qvel}, {&now.act, &st.s.act},
-                                {&now.ctrl, &st.s.ctrl}, {&now.qacc_warmstart, &st.s.qacc_warmstart}, {&now.obs, &st.s.obs}})
+        for (auto [from, to] : {std::pair{&now.qpos, &st.s.qpos},
+                                {&now.qvel, &st.s.qvel},
+                                {&now.act, &st.s.act},
+                                {&now.ctrl, &st.s.ctrl},
+                                {&now.qacc_warmstart, &st.s.qacc_warmstart},
+                                {&now.obs, &st.s.obs}})
           std::copy(from->begin(), from->end(), to->begin());
         st.s.time = now.time;
         st.s.x_before = now.x_before;

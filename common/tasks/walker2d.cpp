@@ -12,7 +12,8 @@ namespace {
 
 class Walker2d final : public MujocoTask {
  public:
-  explicit Walker2d(const TaskOptions& options) : MujocoTask({"Walker2d", "walker2d.xml", 17, 4, {0.005, VelocityNoise::uniform}}, options) {}
+  explicit Walker2d(const TaskOptions& options)
+      : MujocoTask({"Walker2d", "walker2d.xml", 17, 4, {0.005, VelocityNoise::uniform}}, options) {}
   std::unique_ptr<MujocoTask> clone() const override { return std::make_unique<Walker2d>(*this); }
 
   std::vector<std::string> observation_names() const override {
@@ -30,7 +31,9 @@ class Walker2d final : public MujocoTask {
     r.terminated = !(height > 0.8 && height < 2.0 && angle > -1.0 && angle < 1.0);
   }
   int observation_entries() const override { return model_->nq - 1 + model_->nv; }
-  void observe(double* obs) const override { observe_qpos_qvel(obs, 1, 10.0); }  // qpos without x, then qvel clipped to [-10, 10]
+  void observe(double* obs) const override {
+    observe_qpos_qvel(obs, 1, 10.0);
+  }  // qpos without x, then qvel clipped to [-10, 10]
 };
 
 }  // namespace

@@ -53,8 +53,8 @@ float Dqn::train(const rl::Batch& batch, const Matrix* weights, Matrix& td_error
   // the one whose activations the backward pass uses.
   next_q_target_ = q_target_.forward(batch.next_obs);
   if (config_.double_dqn) next_q_online_ = q_.forward(batch.next_obs);
-  td_target(batch.rewards, batch.terminated, batch.truncated, next_q_target_, config_.double_dqn ? &next_q_online_ : nullptr,
-            config_.gamma, y_);
+  td_target(batch.rewards, batch.terminated, batch.truncated, next_q_target_,
+            config_.double_dqn ? &next_q_online_ : nullptr, config_.gamma, y_);
 
   // Q(s, a) for the actions taken, and the loss's gradient on those entries only.
   const auto q_all = q_.forward(batch.obs);  // (A x B)

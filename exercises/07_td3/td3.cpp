@@ -33,7 +33,7 @@ ch06::TrainStats Td3::critic_step(const rl::Batch& b) {
   ++iterations_;
   ch06::TrainStats stats;
   const Eigen::Index batch = b.obs.cols(), act = b.actions.rows();
-  // EXERCISE 7.4: TD3's critic step: the smoothed target action (7.1), one clipped double-Q target (7.2), both critics
+  // EXERCISE 7.4: TD3's critic step: smoothed target action (7.1), clipped double-Q target (7.2), both critics
   // TODO: write this part (see exercises/07_td3/README.md); delete the line below.
   rl::exercise_not_implemented("7.4", "07_td3");
   return stats;

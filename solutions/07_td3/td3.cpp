@@ -39,7 +39,7 @@ ch06::TrainStats Td3::critic_step(const rl::Batch& b) {
   ++iterations_;
   ch06::TrainStats stats;
   const Eigen::Index batch = b.obs.cols(), act = b.actions.rows();
-  // EXERCISE 7.4 BEGIN: TD3's critic step: the smoothed target action (7.1), one clipped double-Q target (7.2), both critics
+  // EXERCISE 7.4 BEGIN: TD3's critic step: smoothed target action (7.1), clipped double-Q target (7.2), both critics
   // HINT: y comes from the target networks only: the target actor at s', smoothed with fresh noise,
   // HINT: then both target critics at (s', a'). Both online critics then regress onto that same y.
   // HINT: draw_target_noise(act, batch) fills noise_ (its first batch columns); actor_target_.forward

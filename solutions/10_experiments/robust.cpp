@@ -68,7 +68,8 @@ void resample_into(const Groups& groups, Groups& out, Rng& rng) {
 }
 
 void check_resamples(int resamples, const char* where) {
-  if (resamples < 1) throw std::invalid_argument(fmt::format("{}: needs at least one resample, got {}", where, resamples));
+  if (resamples < 1)
+    throw std::invalid_argument(fmt::format("{}: needs at least one resample, got {}", where, resamples));
 }
 
 }  // namespace

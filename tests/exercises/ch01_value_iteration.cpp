@@ -82,7 +82,8 @@ TEST_SUITE("ch01") {
         w(s) = rng.uniform(-5, 5);
       }
       const double gamma = 0.95;
-      const double lhs = sup(ch01::bellman_optimality_backup(m, v, gamma) - ch01::bellman_optimality_backup(m, w, gamma));
+      const double lhs =
+          sup(ch01::bellman_optimality_backup(m, v, gamma) - ch01::bellman_optimality_backup(m, w, gamma));
       CHECK(lhs <= gamma * sup(v - w) + 1e-12);
     }
   }

@@ -143,7 +143,8 @@ TEST_SUITE("ch02") {
       rl::Rng rng(11);
       const auto steps = ch02::approximate_policy_iteration(m, gamma, eps, 60, ch02::ApiNoise::kSigns, pi.v, rng);
       REQUIRE(steps.size() == 61);
-      for (std::size_t k = 30; k < steps.size(); ++k) CHECK(steps[k].suboptimality <= ch02::api_bound(gamma, eps) + 1e-12);
+      for (std::size_t k = 30; k < steps.size(); ++k)
+        CHECK(steps[k].suboptimality <= ch02::api_bound(gamma, eps) + 1e-12);
       if (eps == 0.0) CHECK(steps.back().suboptimality < 1e-12);  // no error: exact Policy Iteration
     }
   }

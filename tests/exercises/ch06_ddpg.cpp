@@ -162,13 +162,15 @@ TEST_SUITE("ch06") {
     cfg.buffer_size = 1000000;
     cfg.eval_freq = 1000;
     cfg.eval_episodes = 2;
-    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000, "training alone stores at most total_timesteps transitions");
+    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000,
+                  "training alone stores at most total_timesteps transitions");
     cfg.store_eval = true;
     // 3000 / 1000 + 2 = 5 evaluations (step 0, three, a final one) x 2 actors x 2 episodes x 1000 steps.
     CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000 + 5 * 2 * 2 * 1000,
                   "with --store-eval every evaluation episode may enter the buffer: none may evict training data");
     cfg.eval_in_budget = true;
-    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000, "with --eval-in-budget the evaluation steps are in total_timesteps");
+    CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 3000,
+                  "with --eval-in-budget the evaluation steps are in total_timesteps");
     cfg.eval_in_budget = false;
     cfg.buffer_size = 5000;
     CHECK_MESSAGE(ch06::replay_capacity(cfg, 1000) == 5000, "never more than --buffer-size");
@@ -187,7 +189,8 @@ TEST_SUITE("ch06") {
     CHECK_MESSAGE(agent.calls == std::vector<std::string>{"critic_step"},
                   "a step that is not an actor step runs critic_step alone: no actor step, no target update");
     CHECK_MESSAGE(!only.actor_updated, "stats.actor_updated stays false on a critic-only step");
-    CHECK_MESSAGE((only.critic_loss == 1.5f && only.q_mean == 2.5f), "train returns critic_step's critic_loss and q_mean");
+    CHECK_MESSAGE((only.critic_loss == 1.5f && only.q_mean == 2.5f),
+                  "train returns critic_step's critic_loss and q_mean");
     CHECK_MESSAGE(agent.actor_.parameters() == actor0, "the actor must not move on a critic-only step");
     CHECK_MESSAGE(agent.actor_target_.parameters() == target0, "the targets must not move on a critic-only step");
 
@@ -204,7 +207,8 @@ TEST_SUITE("ch06") {
     REQUIRE_MESSAGE(!agent.calls.empty(), "train must call critic_step");
     CHECK_MESSAGE(agent.calls.front() == "critic_step", "the critic learns first (Algorithm 4, line 8)");
     CHECK_MESSAGE(full.actor_updated, "stats.actor_updated is true after an actor step");
-    CHECK_MESSAGE(full.actor_loss == expected_loss, "stats.actor_loss is actor_step's loss, on the critic after its step");
+    CHECK_MESSAGE(full.actor_loss == expected_loss,
+                  "stats.actor_loss is actor_step's loss, on the critic after its step");
     CHECK_MESSAGE(agent.actor_.parameters() == expected_actor.parameters(),
                   "the actor climbs the critic as it is after critic_step: actor_step comes after it (line 9)");
     const Eigen::VectorXf polyak = 0.25f * expected_actor.parameters() + 0.75f * target0;

@@ -108,7 +108,8 @@ TEST_SUITE("ch07") {
     const Matrix q1 = t1.forward(b.next_obs, next_a), q2 = t2.forward(b.next_obs, next_a);
     Matrix y(1, 6);
     for (int j = 0; j < 6; ++j)
-      y(0, j) = b.rewards(0, j) + static_cast<float>(cfg.base.gamma) * (1.0f - b.terminated(0, j)) * std::min(q1(0, j), q2(0, j));
+      y(0, j) = b.rewards(0, j) +
+                static_cast<float>(cfg.base.gamma) * (1.0f - b.terminated(0, j)) * std::min(q1(0, j), q2(0, j));
     const rl::nn::AdamConfig adam = ch06::adam_config(cfg.base.critic_learning_rate, cfg.base.critic_weight_decay);
     ch06::CriticOptimizer o1(c1, adam), o2(c2, adam);
     float q_mean = 0;
@@ -117,15 +118,17 @@ TEST_SUITE("ch07") {
 
     const ch06::TrainStats stats = agent.critic_step(b);
     CHECK_MESSAGE(agent.iterations() == 1, "critic_step counts the gradient step (the delay (7.3) reads the count)");
-    CHECK_MESSAGE(agent.critic(0).nets()[0]->parameters() == c1.nets()[0]->parameters(),
-                  "critic 1 takes one critic_update step onto y = r + gamma (1 - terminated) min(Q1-(s', a'), Q2-(s', a')), "
-                  "a' the target actor's smoothed action at s': the target networks, not the online ones");
+    CHECK_MESSAGE(
+        agent.critic(0).nets()[0]->parameters() == c1.nets()[0]->parameters(),
+        "critic 1 takes one critic_update step onto y = r + gamma (1 - terminated) min(Q1-(s', a'), Q2-(s', a')), "
+        "a' the target actor's smoothed action at s': the target networks, not the online ones");
     CHECK_MESSAGE(agent.critic(1).nets()[0]->parameters() == c2.nets()[0]->parameters(),
                   "critic 2 regresses onto the same y as critic 1, computed once before either step");
     CHECK_MESSAGE(stats.critic_loss == 0.5f * (loss1 + loss2), "critic_loss is the mean of the two critics' losses");
     CHECK_MESSAGE(stats.q_mean == q_mean, "q_mean is critic 1's mean Q(s, a) before its step (critic_update's q_mean)");
     CHECK_MESSAGE(!stats.actor_updated, "the critic step does not touch the actor");
     CHECK_MESSAGE(agent.actor_target().parameters() == actor_target.parameters(), "the targets are only read");
-    CHECK_MESSAGE(agent.critic_target(0).nets()[0]->parameters() == t1.nets()[0]->parameters(), "the targets are only read");
+    CHECK_MESSAGE(agent.critic_target(0).nets()[0]->parameters() == t1.nets()[0]->parameters(),
+                  "the targets are only read");
   }
 }

@@ -23,7 +23,8 @@ TEST_SUITE("ch08") {
         for (int k = 0; k + 1 < bins; ++k) {
           const double up = cf[static_cast<std::size_t>(k)] * q, down = cf[static_cast<std::size_t>(k + 1)] * (1 - q);
           CAPTURE(k);
-          CHECK_MESSAGE(std::abs(up - down) < 1e-12, "P(k) q must equal P(k+1) (1-q): the flows between two bins balance");
+          CHECK_MESSAGE(std::abs(up - down) < 1e-12,
+                        "P(k) q must equal P(k+1) (1-q): the flows between two bins balance");
         }
       }
     }

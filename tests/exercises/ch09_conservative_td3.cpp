@@ -17,7 +17,8 @@ const std::vector<double> kY = {2800, 2900, 2850, 2950, 2700, 3000, 2750, 2880, 
 
 bool same_bits(const rl::nn::Mlp& a, const rl::nn::Mlp& b) {
   return a.parameters().size() == b.parameters().size() &&
-         std::memcmp(a.parameters().data(), b.parameters().data(), sizeof(float) * static_cast<std::size_t>(a.parameters().size())) == 0;
+         std::memcmp(a.parameters().data(), b.parameters().data(),
+                     sizeof(float) * static_cast<std::size_t>(a.parameters().size())) == 0;
 }
 }  // namespace
 

@@ -15,7 +15,8 @@ namespace fuzz {
 // $TMPDIR/rl-fuzz-<harness>-<pid>/, made once per process; libFuzzer's -jobs each get their own.
 inline const std::filesystem::path& scratch(const char* harness) {
   static const std::filesystem::path dir = [&] {
-    auto d = std::filesystem::temp_directory_path() / (std::string("rl-fuzz-") + harness + "-" + std::to_string(getpid()));
+    auto d =
+        std::filesystem::temp_directory_path() / (std::string("rl-fuzz-") + harness + "-" + std::to_string(getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();

@@ -20,7 +20,8 @@ using Vec = std::vector<double>;
 
 // tests/data/stats/oracle.json, written by tests/data/stats/make_oracle.py.
 inline const nlohmann::json& oracle() {
-  static const nlohmann::json j = nlohmann::json::parse(rl::read_file(std::string(RL_TEST_DATA) + "/stats/oracle.json"));
+  static const nlohmann::json j =
+      nlohmann::json::parse(rl::read_file(std::string(RL_TEST_DATA) + "/stats/oracle.json"));
   return j;
 }
 

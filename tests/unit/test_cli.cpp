@@ -61,7 +61,8 @@ PresetParsed parse_with_presets(std::vector<std::string> args, nlohmann::json ca
                                                                                           {"slippery", false}}) {
   PresetParsed p;
   p.cli = std::make_unique<rl::Cli>("prog", "test program");
-  p.cli->presets(*p.preset, {{"fast", "few iterations", {{"iterations", 3}, {"gamma", 0.9}}}, {"careful", "many", careful}});
+  p.cli->presets(*p.preset,
+                 {{"fast", "few iterations", {{"iterations", 3}, {"gamma", 0.9}}}, {"careful", "many", careful}});
   p.cli->setting("--gamma", p.s.gamma, "discount")->check(rl::in_range(0, 1, rl::kOpen));
   p.cli->setting("--iterations", p.s.iterations, "n")->check(rl::at_least(1));
   p.cli->flag_setting("--slippery", p.s.slippery, "slippery");
@@ -183,7 +184,8 @@ TEST_SUITE("common") {
     rl::write_file_atomic(dir / "run" / "config.toml", by_flag.cli->settings_toml());
     auto resumed = parse_with_presets({"--out", (dir / "run").string(), "--resume"});
     CHECK(resumed.cli->settings_toml() == by_flag.cli->settings_toml());
-    CHECK_THROWS_AS(parse_with_presets({"--out", (dir / "run").string(), "--resume", "--preset", "fast"}), rl::UsageError);
+    CHECK_THROWS_AS(parse_with_presets({"--out", (dir / "run").string(), "--resume", "--preset", "fast"}),
+                    rl::UsageError);
     std::filesystem::remove_all(dir);
   }
 

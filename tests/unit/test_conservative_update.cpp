@@ -96,7 +96,8 @@ TEST_SUITE("conservative_update") {
     const Matrix s = rl::nn::uniform_matrix(3, 5, rng, -1, 1);
     ch09::TrustRegionScratch scratch;
     rl::nn::Mlp plain(actor), with_zero(actor), with_term(actor);
-    rl::nn::Adam a1(actor.parameters().size(), {}), a2(actor.parameters().size(), {}), a3(actor.parameters().size(), {});
+    rl::nn::Adam a1(actor.parameters().size(), {}), a2(actor.parameters().size(), {}),
+        a3(actor.parameters().size(), {});
     ch06::actor_update(plain, a1, critic, s);
     ch09::trust_region_actor_update(with_zero, a2, critic, anchor, s, 0.0, scratch);
     ch09::trust_region_actor_update(with_term, a3, critic, anchor, s, 1.0, scratch);

@@ -66,9 +66,12 @@ TEST_SUITE("common") {
     };
     CHECK(error_of("noend", "// EXERCISE 7.1 BEGIN: a\nx\n").find("has no END") != std::string::npos);
     CHECK(error_of("noopen", "// EXERCISE 7.1 END\n").find("td3.cpp:1") != std::string::npos);
-    CHECK(error_of("nested", "// EXERCISE 7.1 BEGIN: a\n// EXERCISE 7.2 BEGIN: b\n").find("inside") != std::string::npos);
-    CHECK(error_of("number", "// EXERCISE 3.1 BEGIN: a\n// EXERCISE 3.1 END\n").find("not numbered") != std::string::npos);
-    CHECK(error_of("dup", "// EXERCISE 7.1 BEGIN: a\n// EXERCISE 7.1 END\n// EXERCISE 7.1 BEGIN: b\n// EXERCISE 7.1 END\n")
+    CHECK(error_of("nested", "// EXERCISE 7.1 BEGIN: a\n// EXERCISE 7.2 BEGIN: b\n").find("inside") !=
+          std::string::npos);
+    CHECK(error_of("number", "// EXERCISE 3.1 BEGIN: a\n// EXERCISE 3.1 END\n").find("not numbered") !=
+          std::string::npos);
+    CHECK(error_of("dup",
+                   "// EXERCISE 7.1 BEGIN: a\n// EXERCISE 7.1 END\n// EXERCISE 7.1 BEGIN: b\n// EXERCISE 7.1 END\n")
               .find("also defined") != std::string::npos);
     CHECK(error_of("typo", "// EXERCISE 7.1 BEGIN a\n").find("malformed") != std::string::npos);
   }

@@ -94,8 +94,8 @@ TEST_SUITE("common") {
     CHECK(message("1e999\n", 1) == "a.csv:1: '1e999' is not a finite number");
     CHECK(message("1 2\n", 1) == "a.csv:1: '1 2' is not a finite number");
     CHECK(message(" \n\r\n", 1) == "a.csv: no returns in the file");
-    CHECK_THROWS_WITH_AS(rl::read_number_rows("/nonexistent.txt", 1, "returns", "one"), "cannot open '/nonexistent.txt'",
-                         rl::UsageError);
+    CHECK_THROWS_WITH_AS(rl::read_number_rows("/nonexistent.txt", 1, "returns", "one"),
+                         "cannot open '/nonexistent.txt'", rl::UsageError);
   }
 
   TEST_CASE("checkpoint manifest: only the files of its own folder, each once") {
@@ -115,16 +115,17 @@ TEST_SUITE("common") {
       rl::write_file_atomic(cp / "MANIFEST", manifest);
       return rl::CheckpointFolder::verify(cp);
     };
-    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " ../outside\n") ==
-          "MANIFEST: '../outside' is not the name of a file in the checkpoint; allowed: up to 255 letters, digits, '.', "
-          "'_', '-'");
+    CHECK(
+        verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " ../outside\n") ==
+        "MANIFEST: '../outside' is not the name of a file in the checkpoint; allowed: up to 255 letters, digits, '.', "
+        "'_', '-'");
     // A name longer than a file name can be (found by fuzz_checkpoint_manifest: the file system refused it
     // with an exception, not a message).
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " " + std::string(300, 'a') + "\n")
               .find("is not the name of a file in the checkpoint") != std::string::npos);
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + state_line) == "MANIFEST: 'state.bin' is listed twice");
-    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " MANIFEST\n").find("'MANIFEST' is not the name") !=
-          std::string::npos);
+    CHECK(verify_with("rl-checkpoint 2\n" + state_line + "5 " + hash + " MANIFEST\n")
+              .find("'MANIFEST' is not the name") != std::string::npos);
     // A line cut short, a size or checksum that is not one, a cut last line: refused by line number.
     CHECK(verify_with("rl-checkpoint 2\n" + state_line + "32 " + hash + "\n") ==
           "MANIFEST: line 3 is malformed; allowed: SIZE FNV1A64-HEX NAME");
@@ -133,7 +134,8 @@ TEST_SUITE("common") {
     CHECK(verify_with("rl-checkpoint 2\n5 " + hash.substr(1) + "x state.bin\n") ==
           "MANIFEST: line 2 is malformed; allowed: SIZE FNV1A64-HEX NAME");
     CHECK(verify_with(good.substr(0, good.size() - 1)) == "MANIFEST: the last line has no newline (a cut file)");
-    CHECK(verify_with("rl-checkpoint 0\n" + state_line) == "MANIFEST: format 0 has no manifest; this build reads 1 (none) to 2");
+    CHECK(verify_with("rl-checkpoint 0\n" + state_line) ==
+          "MANIFEST: format 0 has no manifest; this build reads 1 (none) to 2");
     CHECK(verify_with("rl-checkpoint 3\n" + state_line) ==
           "MANIFEST: format 3 is newer than this build reads (1 to 2); resume it with a newer build");
     CHECK(verify_with(good) == "");

@@ -82,6 +82,7 @@ TEST_SUITE("common") {
     CHECK(load_error("bad_prob.json").find("transitions[0].prob") != std::string::npos);
     CHECK(load_error("missing.json").find("not a file") != std::string::npos);
     // A number beyond a double's range is a bad file, not a crash (found by tests/fuzz/fuzz_mdp_file).
-    CHECK(load_error("bad_number.json").find("bad_number.json: not valid JSON (a number out of range)") != std::string::npos);
+    CHECK(load_error("bad_number.json").find("bad_number.json: not valid JSON (a number out of range)") !=
+          std::string::npos);
   }
 }

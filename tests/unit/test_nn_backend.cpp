@@ -110,7 +110,8 @@ TEST_SUITE("nn backend") {
   TEST_CASE("nn backend: the fused forward (bias, ReLU) agrees with the unfused one") {
     rl::Rng rng(13);
     for (const auto act : {rl::nn::Activation::kIdentity, rl::nn::Activation::kRelu})
-      for (const auto& [out, in, batch] : std::vector<std::tuple<int, int, int>>{{256, 17, 256}, {1, 256, 256}, {6, 256, 10}, {256, 11, 1}}) {
+      for (const auto& [out, in, batch] :
+           std::vector<std::tuple<int, int, int>>{{256, 17, 256}, {1, 256, 256}, {6, 256, 10}, {256, 11, 1}}) {
         CAPTURE(out);
         CAPTURE(in);
         CAPTURE(batch);
@@ -147,7 +148,8 @@ TEST_SUITE("nn backend") {
 
   TEST_CASE("nn backend: a TD3 critic and actor give the same outputs and gradients on both") {
     rl::Rng rng(14);
-    rl::nn::Mlp critic({23, 256, 256, 1}), actor({17, 256, 256, 6}, rl::nn::Activation::kRelu, rl::nn::Activation::kTanh);
+    rl::nn::Mlp critic({23, 256, 256, 1}),
+        actor({17, 256, 256, 6}, rl::nn::Activation::kRelu, rl::nn::Activation::kTanh);
     critic.init_pytorch(rng);
     actor.init_pytorch(rng);
     const Matrix xc = random_matrix(23, 256, rng), xa = random_matrix(17, 256, rng);

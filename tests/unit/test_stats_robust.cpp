@@ -90,7 +90,8 @@ TEST_SUITE("stats_robust") {
       CAPTURE(c["x"].dump());
       CHECK_CLOSE(st::standard_deviation(c["x"].get<Vec>(), c["ddof"].get<int>()), c["expected"].get<double>());
     }
-    // The last two of {1, 100, 2, 4} are {2, 4}: mean 3, squared deviations 1 + 1; ddof 0: sqrt(2 / 2), ddof 1: sqrt(2).
+    // The last two of {1, 100, 2, 4} are {2, 4}: mean 3, squared deviations 1 + 1;
+    // ddof 0: sqrt(2 / 2), ddof 1: sqrt(2).
     const Vec returns = {1, 100, 2, 4};
     CHECK(st::per_seed_std(returns, 2, 0) == 1.0);
     CHECK(st::per_seed_std(returns, 2, 1) == std::sqrt(2.0));

@@ -305,7 +305,8 @@ int main(int argc, char** argv) {
         const auto rates = best_rates(fns, seconds);
         fmt::print("\n{} (obs {}, act {}, {}-{}, batch {}) on {}: time per call\n", name, obs, act, h1, h2, batch,
                    rl::nn::backend_name(b));
-        for (std::size_t i = 0; i < parts.size(); ++i) fmt::print("  {:<40} {:>8.1f} us\n", parts[i].first, 1e6 / rates[i]);
+        for (std::size_t i = 0; i < parts.size(); ++i)
+          fmt::print("  {:<40} {:>8.1f} us\n", parts[i].first, 1e6 / rates[i]);
       }
     }
     return 0;

@@ -9,7 +9,8 @@ namespace {
 // The products of an Mlp's forward pass and of its backward variants, in Linear's layout
 // (W is out x in, activations are features x batch).
 void forward_gemms(std::vector<Gemm>& g, const std::vector<int>& sizes, long batch, double per_step) {
-  for (std::size_t i = 0; i + 1 < sizes.size(); ++i) g.push_back({sizes[i + 1], batch, sizes[i], false, false, per_step});
+  for (std::size_t i = 0; i + 1 < sizes.size(); ++i)
+    g.push_back({sizes[i + 1], batch, sizes[i], false, false, per_step});
 }
 void backward_gemms(std::vector<Gemm>& g, const std::vector<int>& sizes, long batch, double per_step, bool weights,
                     bool input) {
@@ -32,7 +33,8 @@ ch07::Td3Config config(std::vector<int> hidden) {
 }  // namespace
 
 Td3Step::Td3Step(int obs, int act, std::vector<int> hidden, int batch, std::uint64_t seed)
-    : rng_(Rng::stream(seed, "bench")), agent_(obs, act, config(std::move(hidden)), rng_, Rng::stream(seed, "bench/noise")) {
+    : rng_(Rng::stream(seed, "bench")),
+      agent_(obs, act, config(std::move(hidden)), rng_, Rng::stream(seed, "bench/noise")) {
   batch_.obs = nn::uniform_matrix(obs, batch, rng_, -1, 1);
   batch_.actions = nn::uniform_matrix(act, batch, rng_, -1, 1);
   batch_.rewards = nn::uniform_matrix(1, batch, rng_, -1, 1);

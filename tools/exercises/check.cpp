@@ -59,7 +59,8 @@ struct Checker {
     const Output out = run_command((build_dir / "bin" / test_binary(e)).string() + " --list-test-cases " + filter(e));
     std::smatch m;
     static const std::regex count_re(R"(passing the current filters: (\d+))");
-    if (!std::regex_search(out.text, m, count_re)) throw std::runtime_error("cannot list the tests of " + e.id + ":\n" + out.text);
+    if (!std::regex_search(out.text, m, count_re))
+      throw std::runtime_error("cannot list the tests of " + e.id + ":\n" + out.text);
     return std::stoi(m[1].str());
   }
 
@@ -106,7 +107,8 @@ int main(int argc, char** argv) {
     cli.app().add_option("--build-dir", checker.build_dir, "the build folder")->capture_default_str();
     cli.app().add_option("--root", root, "project root")->check(CLI::ExistingDirectory)->capture_default_str();
     cli.app().add_flag("--solutions", checker.solutions, "run the tests against solutions/ (maintainers)");
-    cli.app().add_flag("--shipped", shipped, "verify every exercise fails as shipped (maintainers; with --solutions: passes)");
+    cli.app().add_flag("--shipped", shipped,
+                       "verify every exercise fails as shipped (maintainers; with --solutions: passes)");
     cli.app().add_flag("--no-build", no_build, "do not rebuild before testing");
     cli.app().add_flag("--all", all_hints, "with hint: show every hint at once");
     cli.parse(argc, argv);
@@ -155,11 +157,14 @@ int main(int argc, char** argv) {
         // Only the chapters this build has (the light build, RL_LIGHT: 01-04).
         if (std::stoi(e.chapter_dir.substr(0, 2)) <= RL_LAST_CHAPTER) chosen.push_back(e);
         else if (!what.empty())
-          throw rl::UsageError(fmt::format("'{}' is in chapter {}, which this build leaves out (it has chapters 01-{:02}; "
-                                           "the full set-up of README.md builds them all)", what, e.chapter_dir, RL_LAST_CHAPTER));
+          throw rl::UsageError(
+              fmt::format("'{}' is in chapter {}, which this build leaves out (it has chapters 01-{:02}; "
+                          "the full set-up of README.md builds them all)",
+                          what, e.chapter_dir, RL_LAST_CHAPTER));
       }
     }
-    if (chosen.empty()) throw rl::UsageError("'" + what + "' is not an exercise id or a chapter; run check to list them");
+    if (chosen.empty())
+      throw rl::UsageError("'" + what + "' is not an exercise id or a chapter; run check to list them");
     // Build chapter by chapter, so that a compile error in one chapter hides nothing of the others.
     std::map<std::string, std::string> compile_errors;  // chapter -> the compiler's output
     for (const auto& e : chosen)
@@ -169,8 +174,8 @@ int main(int argc, char** argv) {
     int bad = 0;
     std::set<std::string> shown_errors;
     auto print_row = [](const rl::exercises::Exercise& e, const std::string& state) {
-      fmt::print("{:<5} {:<28} {:>3} {:<5}  {}\n", e.id, state, e.solution_lines, e.solution_lines == 1 ? "line" : "lines",
-                 e.title);
+      fmt::print("{:<5} {:<28} {:>3} {:<5}  {}\n", e.id, state, e.solution_lines,
+                 e.solution_lines == 1 ? "line" : "lines", e.title);
     };
     for (const auto& e : chosen) {
       const std::string& errors = compile_errors[e.chapter_dir];

@@ -58,7 +58,8 @@ Generated generate(const fs::path& root) {
   for (const auto& entry : fs::recursive_directory_iterator(solutions)) {
     // Only files inside a chapter folder: a file directly under solutions/ (CMakeLists.txt, a
     // README) has no exercises/ twin.
-    if (entry.is_regular_file() && fs::relative(entry.path(), solutions).has_parent_path()) files.push_back(entry.path());
+    if (entry.is_regular_file() && fs::relative(entry.path(), solutions).has_parent_path())
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   std::map<std::string, std::vector<Exercise>> by_chapter;
@@ -88,9 +89,11 @@ Generated generate(const fs::path& root) {
         if (open) throw std::runtime_error(where() + ": EXERCISE BEGIN inside exercise " + open->id);
         current = Exercise{m[2].str() + "." + m[3].str(), m[4].str(), chapter_dir, rel_file, line_no, {}};
         if (std::stoi(m[2].str()) != chapter_number)
-          throw std::runtime_error(where() + ": exercise " + current.id + " is not numbered for chapter " + chapter_dir);
+          throw std::runtime_error(where() + ": exercise " + current.id + " is not numbered for chapter " +
+                                   chapter_dir);
         if (seen_ids.count(current.id))
-          throw std::runtime_error(where() + ": exercise " + current.id + " is also defined at " + seen_ids[current.id]);
+          throw std::runtime_error(where() + ": exercise " + current.id + " is also defined at " +
+                                   seen_ids[current.id]);
         seen_ids[current.id] = where();
         open = &current;
         const std::string indent = m[1].str();
@@ -119,7 +122,8 @@ Generated generate(const fs::path& root) {
       result += line;
       result += '\n';
     }
-    if (open) throw std::runtime_error(fmt::format("{}:{}: exercise {} has no END", rel_file, current.line, current.id));
+    if (open)
+      throw std::runtime_error(fmt::format("{}:{}: exercise {} has no END", rel_file, current.line, current.id));
     out.files[fs::path("exercises") / rel] = result;
   }
   for (auto& [chapter_dir, list] : by_chapter) {

@@ -139,7 +139,8 @@ class Renderer {
 
   // Draws panel i: the task's simulator state (copied, so rendering never touches the episode),
   // then its text in the top left corner.
-  void draw(int i, const rl::MujocoTask& task, mjvCamera& camera, const std::string& labels, const std::string& values) {
+  void draw(int i, const rl::MujocoTask& task, mjvCamera& camera, const std::string& labels,
+            const std::string& values) {
     mj_copyData(data_, model_, task.data());
     mjv_updateScene(model_, data_, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
     add_tiles(camera.lookat);
@@ -152,7 +153,8 @@ class Renderer {
     mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width_, height_}, &context_);
     const std::size_t row = static_cast<std::size_t>(width_) * 3;
     for (int y = 0; y < height_; ++y)
-      std::copy_n(rgb_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row, frame_.data() + static_cast<std::size_t>(y) * row);
+      std::copy_n(rgb_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row,
+                  frame_.data() + static_cast<std::size_t>(y) * row);
     return frame_;
   }
   int width() const { return width_; }
@@ -205,7 +207,8 @@ void set_camera(mjvCamera& cam, const std::string& task_name, const std::string&
   if (id < 0) {
     std::vector<std::string> names{"track", "fixed"};
     for (int c = 0; c < m->ncam; ++c) names.emplace_back(mj_id2name(m, mjOBJ_CAMERA, c));
-    throw UsageError(fmt::format("--camera: '{}' is not a camera of {}; allowed: {}", which, task_name, fmt::join(names, ", ")));
+    throw UsageError(
+        fmt::format("--camera: '{}' is not a camera of {}; allowed: {}", which, task_name, fmt::join(names, ", ")));
   }
   cam.type = mjCAMERA_FIXED;
   cam.fixedcamid = id;
@@ -233,7 +236,8 @@ class Encoder {
       outputs = fmt::format("-filter_complex {} -f gif {}", rl::shell_quote("[0:v]split[g1][g0];[g1]" + gif_filter),
                             rl::shell_quote(partial(s.gif)));
     const std::string command = fmt::format(
-        "ffmpeg -nostdin -hide_banner -loglevel error -y -f rawvideo -pixel_format rgb24 -video_size {}x{} -framerate {} -i - {}",
+        "ffmpeg -nostdin -hide_banner -loglevel error -y -f rawvideo -pixel_format rgb24 -video_size {}x{} -framerate "
+        "{} -i - {}",
         width, height, s.fps, outputs);
     std::signal(SIGPIPE, SIG_IGN);  // if ffmpeg dies, fwrite fails and we say so
     pipe_ = popen(command.c_str(), "w");
@@ -253,7 +257,8 @@ class Encoder {
   void finish() {
     const int status = pclose(pipe_);
     pipe_ = nullptr;
-    if (status != 0) throw std::runtime_error(fmt::format("play: ffmpeg failed (status {}; its message is above)", status));
+    if (status != 0)
+      throw std::runtime_error(fmt::format("play: ffmpeg failed (status {}; its message is above)", status));
     for (const fs::path* p : {&s_.mp4, &s_.gif})
       if (!p->empty()) fs::rename(partial(*p), *p);
   }
@@ -273,11 +278,13 @@ class Encoder {
 void act(Panel& p, rl::Rng& action_rng) {
   rl::MujocoTask& task = *p.task;
   if (!p.actor) {
-    for (std::size_t i = 0; i < p.action.size(); ++i) p.action[i] = action_rng.uniform(task.act_low()[i], task.act_high()[i]);
+    for (std::size_t i = 0; i < p.action.size(); ++i)
+      p.action[i] = action_rng.uniform(task.act_low()[i], task.act_high()[i]);
     return;
   }
   rl::nn::Matrix obs(task.obs_dim(), 1);
-  for (int i = 0; i < task.obs_dim(); ++i) obs(i, 0) = static_cast<float>(task.observation()[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < task.obs_dim(); ++i)
+    obs(i, 0) = static_cast<float>(task.observation()[static_cast<std::size_t>(i)]);
   const rl::nn::MatrixMap a = p.actor->net.forward(obs);
   for (std::size_t i = 0; i < p.action.size(); ++i)
     p.action[i] = static_cast<double>(a(static_cast<Eigen::Index>(i), 0)) * task.act_high()[i];
@@ -314,7 +321,8 @@ void check_settings(const Settings& s) {
   if (s.random == !s.actors.empty()) throw UsageError("give one or two --actor files, or --random");
   if (s.actors.size() > 2) throw UsageError("--actor: at most two actors, side by side");
   const std::size_t panels = s.random ? 1 : s.actors.size();
-  if (s.labels.size() > panels) throw UsageError(fmt::format("--label: {} labels for {} panels", s.labels.size(), panels));
+  if (s.labels.size() > panels)
+    throw UsageError(fmt::format("--label: {} labels for {} panels", s.labels.size(), panels));
   if (s.mp4.empty() && s.gif.empty()) throw UsageError("give --mp4 FILE, --gif FILE or both");
   if (s.width % 2 || s.height % 2) throw UsageError("--width and --height must be even (H.264 needs it)");
   for (const fs::path* p : {&s.mp4, &s.gif})
@@ -399,19 +407,28 @@ int main(int argc, char** argv) {
   return rl::run_main(program, [&]() -> int {
     Settings s;
     CLI::App app("Watch a saved actor, two side by side, or a random policy: an MP4 and/or a GIF", program);
-    app.add_option("--task", s.task, "Hopper, Walker2d, HalfCheetah, Ant, InvertedPendulum or InvertedDoublePendulum")->required();
-    app.add_option("--actor", s.actors, "a network file (a run's actor.bin, actor_target.bin, actors/step_N/...); twice: side by side")
+    app.add_option("--task", s.task, "Hopper, Walker2d, HalfCheetah, Ant, InvertedPendulum or InvertedDoublePendulum")
+        ->required();
+    app.add_option("--actor", s.actors,
+                   "a network file (a run's actor.bin, actor_target.bin, actors/step_N/...); twice: side by side")
         ->check(CLI::ExistingFile);
     app.add_flag("--random", s.random, "uniform random actions instead of an actor");
     app.add_option("--label", s.labels, "each panel's label (default: online, target or random)");
     app.add_option("--episodes", s.episodes, "episodes, one after the other")->check(CLI::Range(1, 1000));
     app.add_option("--seed", s.seed, "seed of the start states (and of the random actions)");
-    app.add_option("--camera", s.camera, "track (follow the body, Gym's view), fixed, or a camera of the model")->capture_default_str();
-    app.add_option("--width", s.width, "width of one panel, in pixels (even)")->check(CLI::Range(16, 2048))->capture_default_str();
-    app.add_option("--height", s.height, "height, in pixels (even)")->check(CLI::Range(16, 2048))->capture_default_str();
+    app.add_option("--camera", s.camera, "track (follow the body, Gym's view), fixed, or a camera of the model")
+        ->capture_default_str();
+    app.add_option("--width", s.width, "width of one panel, in pixels (even)")
+        ->check(CLI::Range(16, 2048))
+        ->capture_default_str();
+    app.add_option("--height", s.height, "height, in pixels (even)")
+        ->check(CLI::Range(16, 2048))
+        ->capture_default_str();
     app.add_option("--fps", s.fps, "frames per second of the video")->check(CLI::Range(1, 120))->capture_default_str();
-    app.add_option("--every", s.every, "render every k-th step (0: as near real time as --fps allows)")->check(CLI::Range(0, 1000));
-    app.add_option("--max-frames", s.max_frames, "stop after this many frames (0: no limit)")->check(CLI::Range(0, 1000000));
+    app.add_option("--every", s.every, "render every k-th step (0: as near real time as --fps allows)")
+        ->check(CLI::Range(0, 1000));
+    app.add_option("--max-frames", s.max_frames, "stop after this many frames (0: no limit)")
+        ->check(CLI::Range(0, 1000000));
     app.add_option("--mp4", s.mp4, "write an H.264 MP4 here");
     app.add_option("--gif", s.gif, "write a GIF here");
     app.add_flag("--no-contact-forces", s.no_contact_forces, "Ant: as a run made with --no-contact-forces");

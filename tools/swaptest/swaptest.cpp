@@ -40,11 +40,15 @@ int main(int argc, char** argv) {
     app.add_option("--criterion", c.name, "welch, mean, margin, bernstein, bootstrap or paired")
         ->check(CLI::IsMember(rl::stats::criterion_names()));
     app.add_option("--confidence", c.confidence, "1 - delta")->check(rl::in_range(0, 1, rl::kOpen));
-    app.add_option("--margin", c.margin, "margin: eps >= 0 (absolute, or a fraction of |target mean| with --relative-margin)")
+    app.add_option("--margin", c.margin,
+                   "margin: eps >= 0 (absolute, or a fraction of |target mean| with --relative-margin)")
         ->check(rl::in_range(0, 1e12));
     app.add_flag("--relative-margin", c.relative_margin, "margin relative to the target mean");
-    app.add_option("--range", range, "bernstein: LO HI (or LO,HI), the returns' known range")->expected(2)->delimiter(',');
-    app.add_option("--bootstrap-resamples", c.bootstrap_resamples, "bootstrap: resamples")->check(CLI::Range(1, 10000000));
+    app.add_option("--range", range, "bernstein: LO HI (or LO,HI), the returns' known range")
+        ->expected(2)
+        ->delimiter(',');
+    app.add_option("--bootstrap-resamples", c.bootstrap_resamples, "bootstrap: resamples")
+        ->check(CLI::Range(1, 10000000));
     app.add_option("--seed", seed, "bootstrap: seed");
     app.add_option("ONLINE", online_file, "file of the online actor's returns")->required();
     app.add_option("TARGET", target_file, "file of the target actor's returns")->required();

@@ -81,7 +81,8 @@ void random_policy(rl::MujocoTask& task, int episodes, std::uint64_t seed) {
     double ret = 0;
     int length = 0;
     for (;;) {
-      for (std::size_t i = 0; i < action.size(); ++i) action[i] = action_rng.uniform(task.act_low()[i], task.act_high()[i]);
+      for (std::size_t i = 0; i < action.size(); ++i)
+        action[i] = action_rng.uniform(task.act_low()[i], task.act_high()[i]);
       const rl::StepResult r = task.step(std::span<const double>(action));
       ret += r.reward;
       ++length;
@@ -183,7 +184,8 @@ int main(int argc, char** argv) {
     bool no_reset_noise = false, no_contact_forces = false;
     auto add_task = [&](CLI::App* sub) {
       sub->add_option("TASK", task_name, task_help)->required();
-      sub->add_flag("--no-contact-forces", no_contact_forces, "Ant: leave cfrc_ext at zero, as a literal v2 on MuJoCo 2.x");
+      sub->add_flag("--no-contact-forces", no_contact_forces,
+                    "Ant: leave cfrc_ext at zero, as a literal v2 on MuJoCo 2.x");
     };
     app.add_subcommand("list", "the task names");
     add_task(app.add_subcommand("info", "one JSON object: sizes, bounds, time step, masses"));
