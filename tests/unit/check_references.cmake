@@ -34,6 +34,8 @@ file(WRITE "${repo}/docs/notes.md" "# The notes\n\nBack to the [guide](../README
 set(outside "shar")
 file(WRITE "${repo}/src/main.cpp" "// The paper is in ../${outside}ed/paper.\nint helper() { return 0; }\nint main() { return helper(); }\n")
 file(WRITE "${repo}/src/run.sh" "echo run\n")
+string(REPEAT "x" 121 wide)
+file(WRITE "${repo}/src/wide.hpp" "// ${wide}\n")
 string(ASCII 8 backspace)
 string(ASCII 9 tab)
 file(WRITE "${repo}/docs/typo.md" "# Typo\n\nThe mean $${backspace}ar x$.\n\nThe angle $${tab}heta$.\n")
@@ -58,7 +60,8 @@ set(expected
   "README.md:22: `gone_function()`: no function gone_function is called or defined in the project's C++ sources"
   "src/main.cpp:1: names ${outside}ed/, a folder outside the repository"
   "docs/typo.md:3: a control character (0x08) at column 11: remove it or write it as an escape"
-  "docs/typo.md:5: a control character (0x09) at column 12: remove it or write it as an escape")
+  "docs/typo.md:5: a control character (0x09) at column 12: remove it or write it as an escape"
+  "src/wide.hpp:1: 124 characters, above the limit of 120")
 foreach(line IN LISTS expected)
   string(FIND "${out}" "${line}" at)
   if(at EQUAL -1)

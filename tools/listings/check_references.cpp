@@ -20,6 +20,8 @@
 //           not even a tab (a tab, backspace or form feed is what "\t", "\b" or "\f" of "\theta",
 //           "\bar" or "\frac" becomes in an unescaped string of the script that wrote the text);
 //           tests/ is not checked, its inputs may be bad on purpose.
+//  width    no line of a tracked C++ file is longer than 120 characters (.clang-format's limit);
+//           exercises/ is not checked: exgen writes it.
 
 #include <algorithm>
 #include <cctype>
@@ -151,7 +153,8 @@ std::vector<char32_t> decode(const std::string& s) {
     const auto c = static_cast<unsigned char>(s[i]);
     const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 1;
     char32_t cp = n == 1 ? c : n == 2 ? (c & 0x1Fu) : n == 3 ? (c & 0x0Fu) : (c & 0x07u);
-    for (std::size_t k = 1; k < n && i + k < s.size(); ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3Fu);
+    for (std::size_t k = 1; k < n && i + k < s.size(); ++k)
+      cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3Fu);
     out.push_back(cp);
     i += n;
   }
@@ -179,8 +182,11 @@ void encode(char32_t cp, std::string& out) {
 // GitHub keeps letters, marks, numbers, '_', '-' and spaces. Beyond ASCII this approximates the
 // Unicode classes: punctuation and symbol blocks are dropped, everything else kept.
 bool kept_in_slug(char32_t c) {
-  if (c < 0x80) return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == ' ';
-  if (c >= 0xA0 && c <= 0xBF) return c == 0xAA || c == 0xB2 || c == 0xB3 || c == 0xB5 || c == 0xB9 || c == 0xBA || (c >= 0xBC && c <= 0xBE);
+  if (c < 0x80)
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+           c == ' ';
+  if (c >= 0xA0 && c <= 0xBF)
+    return c == 0xAA || c == 0xB2 || c == 0xB3 || c == 0xB5 || c == 0xB9 || c == 0xBA || (c >= 0xBC && c <= 0xBE);
   if (c == 0xD7 || c == 0xF7) return false;
   if (c >= 0x2000 && c <= 0x206F) return c == 0x203F || c == 0x2040 || c == 0x2054;  // general punctuation
   if (c >= 0x20A0 && c <= 0x20CF) return false;                                      // currency
@@ -216,7 +222,8 @@ std::string slug(std::string text) {
 // The anchors of a Markdown text: its headings' slugs and its <a id=...> / <a name=...>.
 std::set<std::string> anchors(const std::string& text) {
   static const std::regex heading(R"(^ {0,3}#{1,6}(?:[ \t]+(.*?))?(?:[ \t]+#+)?[ \t]*$)");
-  static const std::regex explicit_anchor(R"re(<a\s+(?:[^>]*\s)?(?:id|name)\s*=\s*["']([^"']*)["'])re", std::regex::icase);
+  static const std::regex explicit_anchor(R"re(<a\s+(?:[^>]*\s)?(?:id|name)\s*=\s*["']([^"']*)["'])re",
+                                          std::regex::icase);
   std::set<std::string> out;
   std::map<std::string, int> seen;
   const std::vector<std::string> lines = split_lines(text);
@@ -388,7 +395,8 @@ struct Checker {
     }
     if (anchor.empty() || !tree.file(target) || !is_markdown(target)) return;
     if (anchors_of(target).count(anchor) == 0)
-      problems.push_back({md, line, fmt::format("link ({}): {} has no heading or <a id> with anchor #{}", dest, target, anchor)});
+      problems.push_back(
+          {md, line, fmt::format("link ({}): {} has no heading or <a id> with anchor #{}", dest, target, anchor)});
   }
 
   void check_code_span(const std::string& md, int line, const std::string& span) {
@@ -439,11 +447,28 @@ struct Checker {
         continue;
       }
       if (c < 0x20 && c != '\r' && !reported) {
-        problems.push_back({file, line, fmt::format("a control character (0x{:02x}) at column {}: remove it or write it "
-                                                    "as an escape", c, column)});
+        problems.push_back({file, line,
+                            fmt::format("a control character (0x{:02x}) at column {}: remove it or write it "
+                                        "as an escape",
+                                        c, column)});
         reported = true;
       }
       ++column;
+    }
+  }
+
+  void check_width(const std::string& file, const std::string& text) {
+    constexpr std::size_t kLimit = 120;
+    if (file.starts_with("exercises/") || !(file.ends_with(".cpp") || file.ends_with(".hpp"))) return;
+    std::istringstream in(text);
+    int line = 0;
+    for (std::string l; std::getline(in, l);) {
+      ++line;
+      if (l.size() > kLimit)
+        problems.push_back({file, line,
+                            fmt::format("{} characters, above the limit of {} of .clang-format: clang-format "
+                                        "--lines={}:{} {} breaks it",
+                                        l.size(), kLimit, line, line, file)});
     }
   }
 
@@ -455,8 +480,9 @@ struct Checker {
       for (std::size_t at = lines[i].find(folder); at != std::string::npos; at = lines[i].find(folder, at + 1)) {
         const char before = at == 0 ? ' ' : lines[i][at - 1];
         if (std::isalnum(static_cast<unsigned char>(before)) || before == '_' || before == '-') continue;
-        problems.push_back({file, static_cast<int>(i) + 1,
-                            fmt::format("names {}, a folder outside the repository: point into the repository instead", folder)});
+        problems.push_back(
+            {file, static_cast<int>(i) + 1,
+             fmt::format("names {}, a folder outside the repository: point into the repository instead", folder)});
         break;
       }
   }
@@ -527,13 +553,15 @@ int main(int argc, char** argv) try {
     }
     c.check_outside(f, text);
     c.check_control(f, text);
+    c.check_width(f, text);
     const std::string ext = fs::path(f).extension().string();
     if (ext == ".cpp" || ext == ".hpp" || ext == ".h") c.read_source(text);
   }
   c.report_functions();
   if (!c.report_unignored()) return 2;
-  std::stable_sort(c.problems.begin(), c.problems.end(),
-                   [](const Problem& a, const Problem& b) { return a.file != b.file ? a.file < b.file : a.line < b.line; });
+  std::stable_sort(c.problems.begin(), c.problems.end(), [](const Problem& a, const Problem& b) {
+    return a.file != b.file ? a.file < b.file : a.line < b.line;
+  });
   for (const Problem& p : c.problems) fmt::print("{}:{}: {}\n", p.file, p.line, p.what);
   fmt::print("check_references: {} tracked files, {} Markdown; {} links, {} backticked paths, {} backticked functions; "
              "{} problems\n", files.size(), markdown, c.links, c.paths, c.functions, c.problems.size());
