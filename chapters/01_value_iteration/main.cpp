@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
 
     rl::CsvTable values({"state", "value", "action", "v_star"});
     for (int s = 0; s < mdp.n_states; ++s)
-      values.row(s, result.v(s), result.policy[static_cast<std::size_t>(s)], v_star(s));
+      values.row(s, result.v(s), result.policy[s], v_star(s));
 
     const double final_error = (result.v - v_star).lpNorm<Eigen::Infinity>();
     const double guarantee = ch01::stopping_guarantee(cfg.gamma, cfg.epsilon);

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     double best_eval = 0;
 
     auto greedy_action = [&](const rl::CartPole::Observation& o) {
-      for (int i = 0; i < rl::CartPole::kObsDim; ++i) obs_column(i, 0) = o[static_cast<std::size_t>(i)];
+      for (int i = 0; i < rl::CartPole::kObsDim; ++i) obs_column(i, 0) = o[i];
       agent.greedy(obs_column, greedy_actions);
       return greedy_actions[0];
     };
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
           double max_w = 0;
           for (int j = 0; j < cfg.batch_size; ++j) {
             const std::int64_t i = tree.find((j + replay_rng.uniform()) * slice);
-            indices[static_cast<std::size_t>(j)] = i;
+            indices[j] = i;
             const double p = tree.priority(i) / tree.total();
             weights(0, j) = static_cast<float>(std::pow(static_cast<double>(buffer.size()) * p, -beta));
             max_w = std::max(max_w, static_cast<double>(weights(0, j)));
@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
         const float loss = agent.train(batch, w, td_errors);
         if (cfg.prioritized) {
           for (int j = 0; j < cfg.batch_size; ++j)
-            tree.update(batch.indices[static_cast<std::size_t>(j)],
+            tree.update(batch.indices[j],
                         std::pow(std::abs(static_cast<double>(td_errors(0, j))) + cfg.priority_epsilon, cfg.alpha));
         }
         if (agent.gradient_steps() % cfg.log_losses_every == 0)

@@ -162,7 +162,7 @@ std::string not_finite_parameter(rl::nn::Mlp& net, const std::string& name) {
   for (const auto& t : rl::nn::network_tensors(net, name + ".")) {
     const std::span<const float> v(static_cast<const float*>(t.data), static_cast<std::size_t>(t.rows * t.cols));
     if (const auto i = first_not_finite(v); i >= 0)
-      return fmt::format("{} is {} at entry {}", t.name, v[static_cast<std::size_t>(i)], i);
+      return fmt::format("{} is {} at entry {}", t.name, v[i], i);
   }
   return "";
 }
@@ -214,7 +214,7 @@ struct Streams {
 std::vector<double> symmetric_bounds(const rl::MujocoTask& task) {
   std::vector<double> max_action;
   for (int i = 0; i < task.act_dim(); ++i) {
-    const double lo = task.act_low()[static_cast<std::size_t>(i)], hi = task.act_high()[static_cast<std::size_t>(i)];
+    const double lo = task.act_low()[i], hi = task.act_high()[i];
     if (lo != -hi) throw std::runtime_error(task.name() + ": the loop needs symmetric action bounds");
     max_action.push_back(hi);
   }
@@ -325,8 +325,8 @@ Loop::Loop(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
     ++s_.eval_steps;
     if (!cfg_.store_eval) return;
     for (int i = 0; i < obs_dim_; ++i) {
-      sink_obs_[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
-      sink_next_[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+      sink_obs_[i] = static_cast<float>(o[i]);
+      sink_next_[i] = static_cast<float>(o2[i]);
     }
     for (std::size_t i = 0; i < a.size(); ++i)  // the buffer holds actions in [-1, 1]
       sink_action_[i] = static_cast<float>(static_cast<double>(a[i]) / max_action_[i]);
@@ -374,41 +374,41 @@ void Loop::start_episode() {
 void Loop::act() {
   const std::vector<double>& o = task_->observation();
   for (int i = 0; i < obs_dim_; ++i)
-    obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o[static_cast<std::size_t>(i)]);
+    obs_f_[i] = static_cast<float>(o[i]);
   if (s_.step < cfg_.random_steps) {
     for (auto& a : action_) a = static_cast<float>(rng_.exploration.uniform(-1.0, 1.0));
     return;
   }
   if (hooks_.collect_every_step && hooks_.collect_with_target)
     s_.collecting_with_target = hooks_.collect_with_target(s_.step);
-  for (int i = 0; i < obs_dim_; ++i) obs_column_(i, 0) = obs_f_[static_cast<std::size_t>(i)];
+  for (int i = 0; i < obs_dim_; ++i) obs_column_(i, 0) = obs_f_[i];
   rl::nn::Mlp& behaviour = s_.collecting_with_target ? agent_.actor_target() : agent_.actor();
   const rl::nn::MatrixMap pi = behaviour.forward(obs_column_);
   for (int i = 0; i < act_dim_; ++i) {
-    auto& n = s_.ou[static_cast<std::size_t>(i)];
+    auto& n = s_.ou[i];
     if (cfg_.exploration == Exploration::kOu) n += -cfg_.ou_theta * n + cfg_.ou_sigma * rng_.exploration.normal();
     else n = cfg_.exploration_noise * rng_.exploration.normal();
-    action_[static_cast<std::size_t>(i)] = std::clamp(pi(i, 0) + static_cast<float>(n), -1.0f, 1.0f);
+    action_[i] = std::clamp(pi(i, 0) + static_cast<float>(n), -1.0f, 1.0f);
   }
 }
 
 // (step): the task at max_action * a; the next observation, checked with --check-finite.
 rl::StepResult Loop::step() {
   for (int i = 0; i < act_dim_; ++i)
-    env_action_[static_cast<std::size_t>(i)] =
-        static_cast<double>(action_[static_cast<std::size_t>(i)]) * max_action_[static_cast<std::size_t>(i)];
+    env_action_[i] =
+        static_cast<double>(action_[i]) * max_action_[i];
   const rl::StepResult r = task_->step(std::span<const double>(env_action_));
   ++s_.step;
   ++s_.episode_length;
   s_.episode_return += r.reward;
   const std::vector<double>& o2 = task_->observation();
   for (int i = 0; i < obs_dim_; ++i)
-    next_obs_f_[static_cast<std::size_t>(i)] = static_cast<float>(o2[static_cast<std::size_t>(i)]);
+    next_obs_f_[i] = static_cast<float>(o2[i]);
   if (s_.step == poison_at_) next_obs_f_[0] = std::numeric_limits<float>::quiet_NaN();
   if (cfg_.check_finite && diverged_.empty())
     if (const auto i = first_not_finite(next_obs_f_); i >= 0)
       diverged_ = fmt::format("the observation of {} has {} at entry {} after environment step {}", cfg_.task,
-                              next_obs_f_[static_cast<std::size_t>(i)], i, s_.step);
+                              next_obs_f_[i], i, s_.step);
   return r;
 }
 
@@ -463,7 +463,7 @@ std::vector<rl::EpisodeResult> Loop::evaluate_actor(rl::nn::Mlp& actor, rl::Rng&
         const rl::nn::MatrixMap a = actor.forward(obs);
         for (Eigen::Index j = 0; j < act.cols(); ++j)
           for (Eigen::Index i = 0; i < act.rows(); ++i)
-            act(i, j) = static_cast<float>(static_cast<double>(a(i, j)) * max_action_[static_cast<std::size_t>(i)]);
+            act(i, j) = static_cast<float>(static_cast<double>(a(i, j)) * max_action_[i]);
       },
       rng, (cfg_.store_eval || cfg_.eval_in_budget) ? &sink_ : nullptr);
 }

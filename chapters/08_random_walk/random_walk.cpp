@@ -13,7 +13,7 @@ std::vector<double> stationary_simulation(double q, int bins, std::int64_t steps
   for (std::int64_t t = 0; t < burn_in + steps; ++t) {
     if (rng.uniform() < q) k = std::min(k + 1, bins - 1);
     else k = std::max(k - 1, 0);
-    if (t >= burn_in) counts[static_cast<std::size_t>(k)] += 1;
+    if (t >= burn_in) counts[k] += 1;
   }
   for (auto& c : counts) c /= static_cast<double>(steps);
   return counts;
@@ -24,7 +24,7 @@ std::vector<double> paper_formula_as_printed(double q, int bins) {
   const double range_over_delta = bins - 1;  // (v_max - v_min) / Delta with v_min = 0, Delta = 1
   std::vector<double> p(static_cast<std::size_t>(bins));
   for (int k = 0; k < bins; ++k)
-    p[static_cast<std::size_t>(k)] = std::pow(r, k) * (1 - r) / (1 - r * range_over_delta + 1);
+    p[k] = std::pow(r, k) * (1 - r) / (1 - r * range_over_delta + 1);
   return p;
 }
 

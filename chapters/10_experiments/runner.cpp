@@ -284,7 +284,7 @@ int run_local(const std::vector<Run>& runs, const fs::path& root, const fs::path
     while (!g_stop && static_cast<int>(live.size()) < o.jobs) {
       const std::ptrdiff_t k = next_run();
       if (k < 0) break;
-      const std::size_t i = pending[static_cast<std::size_t>(k)];
+      const std::size_t i = pending[k];
       pending.erase(pending.begin() + k);
       const pid_t pid = spawn(runs[i], root, sweep);
       live[pid] = i;

@@ -42,13 +42,13 @@ class CheckpointState {
     auto& w = stage(6);
     pre_.push_back([&r, &w] {
       const Rng::State s = r.state();
-      for (int i = 0; i < 4; ++i) std::memcpy(&w[static_cast<std::size_t>(i)], &s.s[i], 8);
+      for (int i = 0; i < 4; ++i) std::memcpy(&w[i], &s.s[i], 8);
       std::memcpy(&w[4], &s.cached_normal, 8);
       w[5] = s.has_cached_normal;
     });
     post_.push_back([&r, &w] {
       Rng::State s{};
-      for (int i = 0; i < 4; ++i) std::memcpy(&s.s[i], &w[static_cast<std::size_t>(i)], 8);
+      for (int i = 0; i < 4; ++i) std::memcpy(&s.s[i], &w[i], 8);
       std::memcpy(&s.cached_normal, &w[4], 8);
       s.has_cached_normal = w[5] != 0;
       r.set_state(s);

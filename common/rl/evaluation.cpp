@@ -19,9 +19,9 @@ std::vector<EpisodeResult> BatchEvaluator::run(const BatchPolicy& policy, Rng& r
   for (int i = 0; i < n; ++i) streams.emplace_back(rng.next_u64());
   std::vector<EpisodeResult> results(static_cast<std::size_t>(n));
   std::vector<int> live(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) live[static_cast<std::size_t>(i)] = i;
+  for (int i = 0; i < n; ++i) live[i] = i;
   pool_.parallel_for(n,
-                     [&](int i) { copies_[static_cast<std::size_t>(i)]->reset(streams[static_cast<std::size_t>(i)]); });
+                     [&](int i) { copies_[i]->reset(streams[i]); });
 
   const Eigen::Index obs_dim = obs_.rows(), act_dim = actions_.rows();
   std::vector<std::vector<double>> before(sink ? static_cast<std::size_t>(n) : 0);
@@ -30,21 +30,21 @@ std::vector<EpisodeResult> BatchEvaluator::run(const BatchPolicy& policy, Rng& r
     const auto l = static_cast<Eigen::Index>(live.size());
     for (Eigen::Index j = 0; j < l; ++j) {  // column j holds copy live[j]
       const std::vector<double>& o =
-          copies_[static_cast<std::size_t>(live[static_cast<std::size_t>(j)])]->observation();
-      for (Eigen::Index r = 0; r < obs_dim; ++r) obs_(r, j) = static_cast<float>(o[static_cast<std::size_t>(r)]);
+          copies_[static_cast<std::size_t>(live[j])]->observation();
+      for (Eigen::Index r = 0; r < obs_dim; ++r) obs_(r, j) = static_cast<float>(o[r]);
     }
     policy(Eigen::Map<const Eigen::MatrixXf>(obs_.data(), obs_dim, l),
            Eigen::Map<Eigen::MatrixXf>(actions_.data(), act_dim, l));
     if (sink)
       for (Eigen::Index j = 0; j < l; ++j)
-        before[static_cast<std::size_t>(j)] =
-            copies_[static_cast<std::size_t>(live[static_cast<std::size_t>(j)])]->observation();
+        before[j] =
+            copies_[static_cast<std::size_t>(live[j])]->observation();
     pool_.parallel_for(static_cast<int>(l), [&](int j) {
-      const int i = live[static_cast<std::size_t>(j)];
-      MujocoTask& task = *copies_[static_cast<std::size_t>(i)];
+      const int i = live[j];
+      MujocoTask& task = *copies_[i];
       const StepResult s = task.step(std::span<const float>(actions_.col(j).data(), static_cast<std::size_t>(act_dim)));
-      steps[static_cast<std::size_t>(j)] = s;
-      EpisodeResult& e = results[static_cast<std::size_t>(i)];
+      steps[j] = s;
+      EpisodeResult& e = results[i];
       e.ret += s.reward;
       ++e.length;
       e.terminated = s.terminated;
@@ -52,13 +52,13 @@ std::vector<EpisodeResult> BatchEvaluator::run(const BatchPolicy& policy, Rng& r
     });
     if (sink)
       for (Eigen::Index j = 0; j < l; ++j) {
-        const auto& s = steps[static_cast<std::size_t>(j)];
-        (*sink)(before[static_cast<std::size_t>(j)],
+        const auto& s = steps[j];
+        (*sink)(before[j],
                 std::span<const float>(actions_.col(j).data(), static_cast<std::size_t>(act_dim)), s.reward,
-                copies_[static_cast<std::size_t>(live[static_cast<std::size_t>(j)])]->observation(), s.terminated,
+                copies_[static_cast<std::size_t>(live[j])]->observation(), s.terminated,
                 s.truncated);
       }
-    std::erase_if(live, [&](int i) { return copies_[static_cast<std::size_t>(i)]->done(); });
+    std::erase_if(live, [&](int i) { return copies_[i]->done(); });
   }
   return results;
 }

@@ -61,7 +61,7 @@ void ReplayBuffer::gather(const std::vector<std::int64_t>& indices, Batch& out) 
   out.truncated.resize(1, b);
   if (&out.indices != &indices) out.indices = indices;
   for (Eigen::Index j = 0; j < b; ++j) {
-    const std::int64_t i = indices[static_cast<std::size_t>(j)];
+    const std::int64_t i = indices[j];
     if (i < 0 || i >= size_) throw std::out_of_range("ReplayBuffer::gather: index outside the stored transitions");
     out.obs.col(j) = obs_.col(i);
     out.actions.col(j) = actions_.col(i);

@@ -105,9 +105,9 @@ Mdp frozen_lake(const std::vector<std::string>& map, bool slippery) {
   Mdp m = empty_grid_mdp(fmt::format("FrozenLake{}x{}{}", rows, cols, slippery ? "" : "-deterministic"), map);
   for (int s = 0; s < m.n_states; ++s) {
     const int row = s / cols, col = s % cols;
-    const char letter = map[static_cast<std::size_t>(row)][static_cast<std::size_t>(col)];
+    const char letter = map[row][col];
     const bool absorbing = letter == 'H' || letter == 'G';
-    m.terminal[static_cast<std::size_t>(s)] = absorbing;
+    m.terminal[s] = absorbing;
     for (int a = 0; a < 4; ++a) {
       auto& list = m.outcomes[static_cast<std::size_t>(s * 4 + a)];
       if (absorbing) {
@@ -135,7 +135,7 @@ Mdp gridworld() {
   Mdp m = empty_grid_mdp("Gridworld", {"TFFF", "FFFF", "FFFF", "FFFT"});
   for (int s = 0; s < m.n_states; ++s) {
     const bool absorbing = s == 0 || s == 15;
-    m.terminal[static_cast<std::size_t>(s)] = absorbing;
+    m.terminal[s] = absorbing;
     for (int a = 0; a < 4; ++a) {
       auto& list = m.outcomes[static_cast<std::size_t>(s * 4 + a)];
       if (absorbing) list.push_back({s, 1.0, 0.0});

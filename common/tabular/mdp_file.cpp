@@ -81,7 +81,7 @@ Mdp load_text(const std::filesystem::path& path) {
   for (long s : terminal) {
     if (s < 0 || s >= states)
       throw UsageError(fmt::format("{}: terminal state {} is not in 0..{}", file, s, states - 1));
-    m.terminal[static_cast<std::size_t>(s)] = true;
+    m.terminal[s] = true;
   }
   m.validate(file);
   return m;

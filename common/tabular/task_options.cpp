@@ -38,9 +38,9 @@ std::string render_policy(const Mdp& mdp, const std::vector<int>& policy) {
     text += "  ";
     for (int c = 0; c < cols; ++c) {
       const int s = static_cast<int>(r) * cols + c;
-      const char letter = mdp.grid[r][static_cast<std::size_t>(c)];
-      text += mdp.terminal[static_cast<std::size_t>(s)] ? std::string(1, letter)
-                                                        : arrows[policy[static_cast<std::size_t>(s)]];
+      const char letter = mdp.grid[r][c];
+      text += mdp.terminal[s] ? std::string(1, letter)
+                                                        : arrows[policy[s]];
       text += ' ';
     }
     text += '\n';

@@ -36,7 +36,7 @@ Policy greedy_policy(const Matrix& q, double tie_tolerance) {
     const double best = q.row(s).maxCoeff();
     Eigen::Index a = 0;
     while (q(s, a) < best - tie_tolerance) ++a;  // the lowest index within tolerance of the best
-    policy[static_cast<std::size_t>(s)] = static_cast<int>(a);
+    policy[s] = static_cast<int>(a);
   }
   return policy;
 }

@@ -20,7 +20,7 @@ EvaluationResult evaluate_policy_iterative(const rl::Mdp& mdp, const Policy& pi,
     double largest_change = 0.0;
     for (int s = 0; s < mdp.n_states; ++s) {
       double value = 0.0;
-      for (const rl::Outcome& o : mdp.at(s, pi[static_cast<std::size_t>(s)]))
+      for (const rl::Outcome& o : mdp.at(s, pi[s]))
         value += o.prob * (o.reward + gamma * v(o.next));
       largest_change = std::max(largest_change, std::abs(value - v(s)));
       v(s) = value;
@@ -40,7 +40,7 @@ Vector evaluate_policy_exact(const rl::Mdp& mdp, const Policy& pi, double gamma)
   Matrix a = Matrix::Identity(n, n);  // I - gamma P_pi, (S x S)
   Vector r = Vector::Zero(n);         // r_pi, (S)
   for (int s = 0; s < n; ++s) {
-    for (const rl::Outcome& o : mdp.at(s, pi[static_cast<std::size_t>(s)])) {
+    for (const rl::Outcome& o : mdp.at(s, pi[s])) {
       a(s, o.next) -= gamma * o.prob;
       r(s) += o.prob * o.reward;
     }

@@ -57,7 +57,7 @@ void Dqn::greedy(const Matrix& obs, std::vector<int>& actions) {
   for (Eigen::Index j = 0; j < q.cols(); ++j) {
     Eigen::Index best = 0;
     q.col(j).maxCoeff(&best);
-    actions[static_cast<std::size_t>(j)] = static_cast<int>(best);
+    actions[j] = static_cast<int>(best);
   }
 }
 

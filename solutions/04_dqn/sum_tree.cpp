@@ -22,10 +22,10 @@ void SumTree::update(std::int64_t leaf, double priority) {
   // HINT: set the leaf's node (leaf_node(leaf)) to priority, then walk up: parent = (node - 1) / 2,
   // HINT: and set each parent to the sum of its two children (2 parent + 1 and 2 parent + 2) until the root.
   std::int64_t node = leaf_node(leaf);
-  nodes_[static_cast<std::size_t>(node)] = priority;
+  nodes_[node] = priority;
   while (node > 0) {
     node = (node - 1) / 2;
-    nodes_[static_cast<std::size_t>(node)] =
+    nodes_[node] =
         nodes_[static_cast<std::size_t>(2 * node + 1)] + nodes_[static_cast<std::size_t>(2 * node + 2)];
   }
   // EXERCISE 4.3 END
@@ -39,7 +39,7 @@ std::int64_t SumTree::find(double u) const {
   // HINT: there): the code after this region turns it into a leaf index and guards against rounding.
   while (node < leaves_ - 1) {
     const std::int64_t left = 2 * node + 1;
-    const double left_sum = nodes_[static_cast<std::size_t>(left)];
+    const double left_sum = nodes_[left];
     if (u < left_sum) {
       node = left;
     } else {

@@ -17,7 +17,7 @@ std::vector<double> stationary_closed_form(double q, int bins) {
   // HINT: instead, P(k) = s^(K-k) (1 - s) / (1 - s^(K+1)). q = 1 and q = 0 put all mass at one end.
   const int K = bins - 1;
   if (q == 1.0) {
-    p[static_cast<std::size_t>(K)] = 1.0;
+    p[K] = 1.0;
   } else if (q == 0.0) {
     p[0] = 1.0;
   } else if (q == 0.5) {
@@ -25,11 +25,11 @@ std::vector<double> stationary_closed_form(double q, int bins) {
   } else if (q < 0.5) {
     const double r = q / (1 - q);  // < 1: the powers shrink with k
     const double norm = (1 - r) / (1 - std::pow(r, K + 1));
-    for (int k = 0; k <= K; ++k) p[static_cast<std::size_t>(k)] = std::pow(r, k) * norm;
+    for (int k = 0; k <= K; ++k) p[k] = std::pow(r, k) * norm;
   } else {
     const double s = (1 - q) / q;  // < 1: the powers shrink towards the bottom bin
     const double norm = (1 - s) / (1 - std::pow(s, K + 1));
-    for (int k = 0; k <= K; ++k) p[static_cast<std::size_t>(k)] = std::pow(s, K - k) * norm;
+    for (int k = 0; k <= K; ++k) p[k] = std::pow(s, K - k) * norm;
   }
   // EXERCISE 8.1 END
   return p;

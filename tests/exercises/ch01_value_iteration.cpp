@@ -31,7 +31,7 @@ Vector value_of(const rl::Mdp& mdp, const ch01::Policy& pi, double gamma) {
   Matrix a = Matrix::Identity(mdp.n_states, mdp.n_states);
   Vector r = Vector::Zero(mdp.n_states);
   for (int s = 0; s < mdp.n_states; ++s)
-    for (const auto& o : mdp.at(s, pi[static_cast<std::size_t>(s)])) {
+    for (const auto& o : mdp.at(s, pi[s])) {
       a(s, o.next) -= gamma * o.prob;
       r(s) += o.prob * o.reward;
     }

@@ -81,7 +81,7 @@ TEST_SUITE("ch02") {
   TEST_CASE("2.2 exact and iterative evaluation agree on FrozenLake 8x8 to 1e-8") {
     const rl::Mdp m = rl::make_tabular_task("FrozenLake8x8", true);
     Policy pi(64);
-    for (int s = 0; s < 64; ++s) pi[static_cast<std::size_t>(s)] = (s * 7) % 4;
+    for (int s = 0; s < 64; ++s) pi[s] = (s * 7) % 4;
     const Vector exact = ch02::evaluate_policy_exact(m, pi, 0.95);
     const auto iterative = ch02::evaluate_policy_iterative(m, pi, 0.95, 1e-12, 1000000, Vector::Zero(64));
     CHECK(sup(exact - iterative.v) < 1e-8);

@@ -55,7 +55,7 @@ TEST_SUITE("ch04") {
   TEST_CASE("4.3 sum-tree update keeps every inner node equal to the sum of its children") {
     rl::SumTree tree(5);  // 8 leaves inside, 5 used
     const std::vector<double> p = {3, 1, 4, 1, 5};
-    for (std::int64_t i = 0; i < 5; ++i) tree.update(i, p[static_cast<std::size_t>(i)]);
+    for (std::int64_t i = 0; i < 5; ++i) tree.update(i, p[i]);
     CHECK(tree.total() == doctest::Approx(14));
     tree.update(2, 0.5);  // change one leaf
     CHECK(tree.total() == doctest::Approx(10.5));
@@ -68,7 +68,7 @@ TEST_SUITE("ch04") {
   TEST_CASE("4.4 sum-tree search returns the leaf whose cumulative range holds u") {
     rl::SumTree tree(4);
     const std::vector<double> p = {1, 2, 0, 3};  // cumulative ranges [0,1) [1,3) [3,3) [3,6)
-    for (std::int64_t i = 0; i < 4; ++i) tree.update(i, p[static_cast<std::size_t>(i)]);
+    for (std::int64_t i = 0; i < 4; ++i) tree.update(i, p[i]);
     CHECK(tree.find(0.0) == 0);
     CHECK(tree.find(0.99) == 0);
     CHECK(tree.find(1.0) == 1);
@@ -80,7 +80,7 @@ TEST_SUITE("ch04") {
   TEST_CASE("4.4 sampling through the sum tree is proportional to priority") {
     rl::SumTree tree(6);
     const std::vector<double> p = {1, 0, 2, 3, 0.5, 3.5};  // total 10
-    for (std::int64_t i = 0; i < 6; ++i) tree.update(i, p[static_cast<std::size_t>(i)]);
+    for (std::int64_t i = 0; i < 6; ++i) tree.update(i, p[i]);
     rl::Rng rng(2);
     std::vector<int> counts(6, 0);
     const int draws = 100000;

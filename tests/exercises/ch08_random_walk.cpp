@@ -21,7 +21,7 @@ TEST_SUITE("ch08") {
         CHECK_MESSAGE(std::accumulate(cf.begin(), cf.end(), 0.0) == doctest::Approx(1.0).epsilon(1e-12),
                       "the entries of a distribution sum to 1");
         for (int k = 0; k + 1 < bins; ++k) {
-          const double up = cf[static_cast<std::size_t>(k)] * q, down = cf[static_cast<std::size_t>(k + 1)] * (1 - q);
+          const double up = cf[k] * q, down = cf[k + 1] * (1 - q);
           CAPTURE(k);
           CHECK_MESSAGE(std::abs(up - down) < 1e-12,
                         "P(k) q must equal P(k+1) (1-q): the flows between two bins balance");
@@ -64,7 +64,7 @@ TEST_SUITE("ch08") {
     const auto sim = ch08::stationary_simulation(0.7, bins, steps, 1000, rng);
     // The walk is correlated; 0.01 is several standard errors at this length for every bin.
     for (int k = 0; k < bins; ++k)
-      CHECK(std::abs(sim[static_cast<std::size_t>(k)] - cf[static_cast<std::size_t>(k)]) < 0.01);
+      CHECK(std::abs(sim[k] - cf[k]) < 0.01);
   }
 
   TEST_CASE("8.2 the transition matrix on 3 bins, by hand") {
@@ -126,8 +126,8 @@ TEST_SUITE("ch08") {
       CHECK_MESSAGE(r.last_change < 1e-14, "it stops at the first L1 change below tol = 1e-14");
       for (int k = 0; k + 1 < 9; ++k) {
         CAPTURE(k);
-        CHECK_MESSAGE(std::abs(r.distribution[static_cast<std::size_t>(k)] * q -
-                               r.distribution[static_cast<std::size_t>(k + 1)] * (1 - q)) < 1e-12,
+        CHECK_MESSAGE(std::abs(r.distribution[k] * q -
+                               r.distribution[k + 1] * (1 - q)) < 1e-12,
                       "stationary: P(k) q = P(k+1) (1-q), the flows between two bins balance");
       }
     }

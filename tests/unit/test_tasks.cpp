@@ -151,8 +151,8 @@ TEST_SUITE("tasks") {
       CHECK(task->observation_names().size() == static_cast<std::size_t>(e.obs));
       CHECK(task->act_dim() == e.nu);
       for (int i = 0; i < e.nu; ++i) {
-        CHECK(task->act_low()[static_cast<std::size_t>(i)] == e.low);
-        CHECK(task->act_high()[static_cast<std::size_t>(i)] == e.high);
+        CHECK(task->act_low()[i] == e.low);
+        CHECK(task->act_high()[i] == e.high);
       }
       CHECK(task->timestep() == e.timestep);
       CHECK(task->frame_skip() == e.frame_skip);
@@ -187,7 +187,7 @@ TEST_SUITE("tasks") {
   TEST_CASE("observation layout after a reset without noise") {
     auto hopper = reset_task("Hopper");
     CHECK(hopper->observation()[0] == 1.25);  // rootz is absolute: ref 1.25
-    for (int i = 1; i < 11; ++i) CHECK(hopper->observation()[static_cast<std::size_t>(i)] == 0.0);
+    for (int i = 1; i < 11; ++i) CHECK(hopper->observation()[i] == 0.0);
     auto walker = reset_task("Walker2d");
     CHECK(walker->observation()[0] == 1.25);
     auto cheetah = reset_task("HalfCheetah");
@@ -208,7 +208,7 @@ TEST_SUITE("tasks") {
     rl::Rng rng(3);
     task->reset(rng);
     const auto first = task->observation();
-    for (int i = 0; i < 5; ++i) CHECK(std::abs(first[static_cast<std::size_t>(i)] - (i == 0 ? 1.25 : 0.0)) <= 0.005);
+    for (int i = 0; i < 5; ++i) CHECK(std::abs(first[i] - (i == 0 ? 1.25 : 0.0)) <= 0.005);
     task->reset(rng);
     CHECK(!same_bits(first, task->observation()));
   }
@@ -361,7 +361,7 @@ TEST_SUITE("tasks") {
     CHECK(d->qpos[2] == doctest::Approx(0.549).epsilon(2e-3));
     CHECK(sum_sq == doctest::Approx(33.6).epsilon(2e-3));
     double contact_obs = 0;
-    for (int i = 27; i < 111; ++i) contact_obs += std::abs(ant->observation()[static_cast<std::size_t>(i)]);
+    for (int i = 27; i < 111; ++i) contact_obs += std::abs(ant->observation()[i]);
     CHECK(contact_obs > 0);
 
     rl::TaskOptions zeros = at_rest();
@@ -370,7 +370,7 @@ TEST_SUITE("tasks") {
     rl::StepResult r;
     for (int t = 0; t < 40; ++t) r = zero_step(*literal);
     CHECK(r.terms.contact == 0.0);
-    for (int i = 27; i < 111; ++i) CHECK(literal->observation()[static_cast<std::size_t>(i)] == 0.0);
+    for (int i = 27; i < 111; ++i) CHECK(literal->observation()[i] == 0.0);
   }
 
   TEST_CASE("Ant at rest: each lower leg carries a quarter of the weight") {
@@ -495,7 +495,7 @@ TEST_SUITE("tasks") {
       int length = 0;
       Eigen::MatrixXf obs(11, 1), act(3, 1);
       while (!task->done()) {
-        for (int r = 0; r < 11; ++r) obs(r, 0) = static_cast<float>(task->observation()[static_cast<std::size_t>(r)]);
+        for (int r = 0; r < 11; ++r) obs(r, 0) = static_cast<float>(task->observation()[r]);
         policy(Eigen::Map<const Eigen::MatrixXf>(obs.data(), 11, 1), Eigen::Map<Eigen::MatrixXf>(act.data(), 3, 1));
         ret += task->step(std::span<const float>(act.data(), 3)).reward;
         ++length;

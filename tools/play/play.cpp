@@ -284,7 +284,7 @@ void act(Panel& p, rl::Rng& action_rng) {
   }
   rl::nn::Matrix obs(task.obs_dim(), 1);
   for (int i = 0; i < task.obs_dim(); ++i)
-    obs(i, 0) = static_cast<float>(task.observation()[static_cast<std::size_t>(i)]);
+    obs(i, 0) = static_cast<float>(task.observation()[i]);
   const rl::nn::MatrixMap a = p.actor->net.forward(obs);
   for (std::size_t i = 0; i < p.action.size(); ++i)
     p.action[i] = static_cast<double>(a(static_cast<Eigen::Index>(i), 0)) * task.act_high()[i];
@@ -299,7 +299,7 @@ std::vector<Panel> make_panels(const Settings& s) {
     p.task = rl::make_task(s.task, options);
     p.action.resize(static_cast<std::size_t>(p.task->act_dim()));
     for (int i = 0; i < p.task->act_dim(); ++i)
-      if (p.task->act_low()[static_cast<std::size_t>(i)] != -p.task->act_high()[static_cast<std::size_t>(i)])
+      if (p.task->act_low()[i] != -p.task->act_high()[i])
         throw UsageError(s.task + ": play needs symmetric action bounds, as the training loop does");
     if (actor && (actor->net.in() != p.task->obs_dim() || actor->net.out() != p.task->act_dim()))
       throw UsageError(fmt::format("--actor: the network maps {} numbers to {}; {} has {} observations and {} actions",

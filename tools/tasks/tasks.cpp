@@ -131,9 +131,9 @@ void speed(rl::MujocoTask& task, double seconds) {
       const auto start = Clock::now();
       for (; t < stop; ++t) {
         if (raw) {
-          task.raw_step(actions[static_cast<std::size_t>(t)]);
+          task.raw_step(actions[t]);
         } else {
-          task.step(std::span<const double>(actions[static_cast<std::size_t>(t)]));
+          task.step(std::span<const double>(actions[t]));
           if (task.done()) {
             ++t;
             break;
