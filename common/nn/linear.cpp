@@ -10,11 +10,12 @@ namespace rl::nn {
 Linear::Linear(int in, int out, float* params, float* grads) : in_(in), out_(out), params_(params), grads_(grads) {}
 
 void Linear::init_uniform(Rng& rng, float weight_bound, float bias_bound) {
+  const double wb = static_cast<double>(weight_bound), bb = static_cast<double>(bias_bound);
   MatrixMap w = W();
   for (Eigen::Index j = 0; j < w.cols(); ++j)  // column-major order, so the draw order is fixed
-    for (Eigen::Index i = 0; i < w.rows(); ++i) w(i, j) = static_cast<float>(rng.uniform(-weight_bound, weight_bound));
+    for (Eigen::Index i = 0; i < w.rows(); ++i) w(i, j) = static_cast<float>(rng.uniform(-wb, wb));
   VectorMap bias = b();
-  for (Eigen::Index i = 0; i < bias.size(); ++i) bias(i) = static_cast<float>(rng.uniform(-bias_bound, bias_bound));
+  for (Eigen::Index i = 0; i < bias.size(); ++i) bias(i) = static_cast<float>(rng.uniform(-bb, bb));
 }
 
 MatrixMap Linear::forward_contiguous(const float* x, Eigen::Index rows, Eigen::Index cols, Eigen::Index outer_stride,
