@@ -63,8 +63,10 @@ void save_tensors(const std::filesystem::path& path, const std::vector<NamedTens
   write_file_atomic(path, out);
 }
 
-void load_tensors(const std::filesystem::path& path, const std::vector<NamedTensor>& tensors) {
-  const std::string bytes = read_file(path);
+namespace {
+// load_tensors on a file's bytes, already read (`path` names it in messages).
+void load_tensors_from(const std::string& bytes, const std::filesystem::path& path,
+                       const std::vector<NamedTensor>& tensors) {
   Reader r(bytes, path);
   if (bytes.size() < sizeof kMagic + 16) r.fail("too short to be a tensor file");
   if (std::memcmp(bytes.data(), kMagic, 7) != 0) r.fail("not a tensor file (bad magic)");
@@ -99,6 +101,11 @@ void load_tensors(const std::filesystem::path& path, const std::vector<NamedTens
   // Second pass: everything matched, so copy.
   for (std::size_t i = 0; i < tensors.size(); ++i)
     if (tensors[i].bytes() > 0) std::memcpy(tensors[i].data, sources[i], tensors[i].bytes());
+}
+}  // namespace
+
+void load_tensors(const std::filesystem::path& path, const std::vector<NamedTensor>& tensors) {
+  load_tensors_from(read_file(path), path, tensors);
 }
 
 namespace {
@@ -139,7 +146,7 @@ SavedNetwork load_network(const std::filesystem::path& path) {
     r.fail(fmt::format("holds {} tensors; a network file holds 1", count));
   const std::uint64_t name_length = r.u64("a name length");
   SavedNetwork saved = network_from_name(std::string(r.take(name_length, "a name"), name_length), r);
-  load_tensors(path, network_tensors(saved.net, saved.prefix));  // checks the rest: version, shape, checksum
+  load_tensors_from(bytes, path, network_tensors(saved.net, saved.prefix));  // the rest: version, shape, checksum
   return saved;
 }
 
