@@ -81,6 +81,7 @@ struct Panel {
   std::unique_ptr<rl::MujocoTask> task;
   std::unique_ptr<rl::nn::SavedNetwork> actor;  // null: random actions
   std::vector<double> action;
+  rl::nn::Matrix obs;  // the actor's input, (obs_dim x 1), kept between steps
   double ret = 0;
   bool done = false;
   mjvCamera camera;
@@ -282,7 +283,8 @@ void act(Panel& p, rl::Rng& action_rng) {
       p.action[i] = action_rng.uniform(task.act_low()[i], task.act_high()[i]);
     return;
   }
-  rl::nn::Matrix obs(task.obs_dim(), 1);
+  rl::nn::Matrix& obs = p.obs;
+  obs.resize(task.obs_dim(), 1);
   for (int i = 0; i < task.obs_dim(); ++i)
     obs(i, 0) = static_cast<float>(task.observation()[i]);
   const rl::nn::MatrixMap a = p.actor->net.forward(obs);
