@@ -37,7 +37,7 @@ rl_exercise_library(08_random_walk SOURCES closed_form.cpp chain.cpp COMMON chap
 # Conservative TD3: Welch's test (9.1), the conservative update (9.2) and the paired test (9.3) are exercises; the other
 # swap criteria (common/stats), the rule's hooks and its gradient step (chapters/09_conservative_td3) are not.
 rl_exercise_library(09_conservative_td3 SOURCES welch.cpp conservative_step.cpp paired.cpp
-  COMMON common/stats/swap_test.cpp chapters/09_conservative_td3/conservative.cpp
+  COMMON common/stats/swap_test.cpp common/stats/criterion_settings.cpp chapters/09_conservative_td3/conservative.cpp
          chapters/09_conservative_td3/conservative_update.cpp
   LINK solutions_07_td3 Boost::headers)
 # Chapter 10's statistics (common/stats/robust.hpp): the interquartile mean (10.1) and the

@@ -1,10 +1,10 @@
-// The pieces every actor-critic chapter shares (DDPG here, TD3 in chapter 07, Conservative TD3 in
-// chapter 09): a deterministic actor, a critic Q(s, a), and the two updates.
+// The pieces every actor-critic chapter shares, from DDPG on: a deterministic actor, a critic
+// Q(s, a), and the two updates.
 //
 //   Critic critic(obs, act, {256, 256}, /*action_layer=*/0);   // action at the input (TD3's layout)
 //   auto q = critic.forward(s, a);                               // (1 x B)
-//   critic_update(critic, adam, s, a, y);                        // eq. (6.2): MSE to the target y
-//   actor_update(actor, actor_adam, critic, s);                  // eq. (6.3): climb Q(s, pi(s))
+//   critic_update(critic, critic_opt, s, a, y);                  // eq. (6.2): MSE to the target y
+//   actor_update(actor, actor_opt, critic, s);                   // eq. (6.3): climb Q(s, pi(s))
 //
 // Actions live in [-1, 1] (the actor ends in tanh); the training loop scales them by the task's
 // max_action when it steps the task.
@@ -65,6 +65,13 @@ struct CriticOptimizer {
   Matrix dq;  // scratch: dLoss/dQ, (1 x B)
 };
 
+// The actor's Adam optimiser, with the scratch its step needs (as CriticOptimizer for a critic).
+struct ActorOptimizer {
+  ActorOptimizer(const rl::nn::Mlp& actor, const rl::nn::AdamConfig& config);
+  rl::nn::Adam adam;
+  Matrix dq;  // scratch: dLoss/dQ, (1 x B)
+};
+
 // Copies and Polyak averages over every network of a critic.
 void hard_copy(Critic& target, const Critic& online);
 void polyak_update(Critic& target, const Critic& online, float tau);
@@ -76,6 +83,6 @@ float critic_update(Critic& critic, CriticOptimizer& opt, const Matrix& s, const
 
 // eq. (6.3): one gradient step of the actor on -(1/B) sum Q(s, pi(s)), through `critic`.
 // Returns that loss. Exercise 6.2.
-float actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, Critic& critic, const Matrix& s);
+float actor_update(rl::nn::Mlp& actor, ActorOptimizer& opt, Critic& critic, const Matrix& s);
 
 }  // namespace ch06

@@ -48,7 +48,7 @@ class Agent {
   virtual TrainStats critic_step(const rl::Batch& batch) = 0;
   virtual bool actor_step_due() const = 0;
   virtual Critic& actor_critic() = 0;            // the critic the actor climbs
-  virtual rl::nn::Adam& actor_optimizer() = 0;
+  virtual ActorOptimizer& actor_optimizer() = 0;
   virtual std::span<const CriticPair> critics() = 0;
   virtual float tau() const = 0;                 // the Polyak rate of (6.4)
 

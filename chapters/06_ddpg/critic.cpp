@@ -86,6 +86,9 @@ CriticOptimizer::CriticOptimizer(const Critic& critic, const rl::nn::AdamConfig&
   for (const auto* net : critic.nets()) adams.emplace_back(net->parameters().size(), config);
 }
 
+ActorOptimizer::ActorOptimizer(const rl::nn::Mlp& actor, const rl::nn::AdamConfig& config)
+    : adam(actor.parameters().size(), config) {}
+
 void hard_copy(Critic& target, const Critic& online) {
   const auto t = target.nets();
   const auto o = online.nets();

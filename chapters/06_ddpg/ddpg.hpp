@@ -47,7 +47,7 @@ class Ddpg final : public Agent {
   bool actor_step_due() const override { return true; }
   // Errata 11: the paper's text names the target critic; sfujim/TD3 climbs the online one.
   Critic& actor_critic() override { return config_.actor_through_target_critic ? critic_target_ : critic_; }
-  rl::nn::Adam& actor_optimizer() override { return actor_adam_; }
+  ActorOptimizer& actor_optimizer() override { return actor_opt_; }
   std::span<const CriticPair> critics() override { return {&pair_, 1}; }
   float tau() const override { return static_cast<float>(config_.tau); }
   std::int64_t iterations() const override { return iterations_; }
@@ -58,15 +58,15 @@ class Ddpg final : public Agent {
   rl::nn::Mlp actor_, actor_target_;
   Critic critic_, critic_target_;
   CriticPair pair_{&critic_, &critic_target_};
-  rl::nn::Adam actor_adam_;
+  ActorOptimizer actor_opt_;
   CriticOptimizer critic_opt_;
   Matrix y_;
   std::int64_t iterations_ = 0;
 };
 
 // The agent for `task`, seeded as every chapter seeds it: its parameters from the run's stream
-// "init". The sizes come from the task. One place for the stream's name: chapters 06 and 09 build
-// the same agent from the same seed.
+// "init". The sizes come from the task. One place for the stream's name: every program that runs
+// DDPG builds the same agent from the same seed.
 std::unique_ptr<Ddpg> make_ddpg(const std::string& task, const DdpgConfig& config, std::uint64_t seed);
 
 // An actor: obs -> hidden (ReLU) -> act (tanh), initialised as `init` says. Shared with TD3.

@@ -49,7 +49,7 @@ Ddpg::Ddpg(int obs_dim, int act_dim, const DdpgConfig& config, rl::Rng& init_rng
       actor_target_(actor_),
       critic_(obs_dim, act_dim, config.hidden, config.action_layer),
       critic_target_(critic_),
-      actor_adam_(actor_.parameters().size(), adam_config(config.actor_learning_rate)),
+      actor_opt_(actor_, adam_config(config.actor_learning_rate)),
       critic_opt_(critic_, adam_config(config.critic_learning_rate, config.critic_weight_decay)) {
   init_critic(critic_, config.init, init_rng);
   rl::nn::hard_copy(actor_target_, actor_);
@@ -70,7 +70,7 @@ TrainStats Ddpg::critic_step(const rl::Batch& b) {
 
 void Ddpg::checkpoint(rl::CheckpointState& state) {
   state.network(actor_, "actor.");
-  state.adam(actor_adam_, "actor.");
+  state.adam(actor_opt_.adam, "actor.");
   state.network(actor_target_, "actor_target.");
   checkpoint_critic(state, critic_, &critic_opt_, "critic.");
   checkpoint_critic(state, critic_target_, nullptr, "critic_target.");

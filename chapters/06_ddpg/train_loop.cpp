@@ -468,7 +468,7 @@ std::vector<rl::EpisodeResult> Loop::evaluate_actor(rl::nn::Mlp& actor, rl::Rng&
       rng, (cfg_.store_eval || cfg_.eval_in_budget) ? &sink_ : nullptr);
 }
 
-// (evaluate): the online actor, then the target actor; the means; then chapter 09's hook.
+// (evaluate): the online actor, then the target actor; the means; then the hook, after_evaluation.
 void Loop::evaluate() {
   const AddElapsed timing(eval_seconds_);
   auto mean_of = [](const std::vector<rl::EpisodeResult>& r) {
@@ -493,7 +493,7 @@ void Loop::evaluate() {
   if (!hooks_.after_evaluation) return;
   if (online.size() == static_cast<std::size_t>(cfg_.eval_episodes))
     return hooks_.after_evaluation(s_.step, online, target);
-  auto first = [&](const std::vector<rl::EpisodeResult>& r) {  // the test's sample: the first eval_episodes
+  auto first = [&](const std::vector<rl::EpisodeResult>& r) {  // the hook's sample: the first eval_episodes
     return std::vector<rl::EpisodeResult>(r.begin(),
                                           r.begin() + std::min<std::ptrdiff_t>(cfg_.eval_episodes, std::ssize(r)));
   };

@@ -1,4 +1,4 @@
-// The off-policy training loop of chapters 06, 07 and 09: act, store, learn, evaluate, checkpoint.
+// The off-policy training loop of DDPG and the chapters built on it: act, store, learn, evaluate, checkpoint.
 //
 //   for step = 1 .. total_timesteps:
 //     a = uniform in [-1, 1]^n               while step <= random_steps           (act)
@@ -15,7 +15,7 @@
 //     on SIGTERM or SIGINT: a checkpoint, then exit code 5 (rl::kExitStopped)
 //
 // With report_episodes > eval_episodes, each evaluation runs report_episodes episodes per actor
-// (all in evaluations.csv, the reported curve); the first eval_episodes are the swap test's sample.
+// (all in evaluations.csv, the reported curve); LoopHooks::after_evaluation receives the first eval_episodes.
 // A NaN or infinity in an observation, a critic loss or an actor's parameters ends the run as
 // diverged (unless --no-check-finite): no evaluation or checkpoint after it, the outputs so far and
 // summary.json ("diverged": what, where) are written, the last good checkpoints are kept, and the
@@ -83,7 +83,7 @@ std::int64_t replay_capacity(const LoopConfig& cfg, int max_episode_steps);
 // Registers the loop's settings on the command line (flag names from docs/interfaces.md).
 void add_loop_settings(rl::Cli& cli, LoopConfig& cfg);
 
-// What chapter 09 adds to the loop; chapters 06-07 leave these empty.
+// What a caller may add to the loop, each piece optional; DDPG and TD3 leave them all empty.
 struct LoopHooks {
   // Which actor collects (true: the target actor), asked at every reset with the episode number,
   // or, with collect_every_step, before every step with the step number.

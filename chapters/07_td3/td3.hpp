@@ -58,7 +58,7 @@ class Td3 final : public ch06::Agent {
   ch06::Critic& actor_critic() override {
     return config_.base.actor_through_target_critic ? critic1_target_ : critic1_;
   }
-  rl::nn::Adam& actor_optimizer() override { return actor_adam_; }
+  ch06::ActorOptimizer& actor_optimizer() override { return actor_opt_; }
   std::span<const ch06::CriticPair> critics() override { return pairs_; }
   float tau() const override { return static_cast<float>(config_.base.tau); }
   std::int64_t iterations() const override { return iterations_; }
@@ -70,7 +70,7 @@ class Td3 final : public ch06::Agent {
   rl::nn::Mlp actor_, actor_target_;
   ch06::Critic critic1_, critic2_, critic1_target_, critic2_target_;
   std::array<ch06::CriticPair, 2> pairs_{{{&critic1_, &critic1_target_}, {&critic2_, &critic2_target_}}};
-  rl::nn::Adam actor_adam_;
+  ch06::ActorOptimizer actor_opt_;
   ch06::CriticOptimizer critic1_opt_, critic2_opt_;
   rl::Rng noise_rng_;  // the target smoothing noise
   Matrix noise_, next_a_, y_;

@@ -25,7 +25,7 @@ Td3::Td3(int obs_dim, int act_dim, const Td3Config& config, rl::Rng& init_rng, r
       critic2_(critic1_),
       critic1_target_(critic1_),
       critic2_target_(critic1_),
-      actor_adam_(actor_.parameters().size(), ch06::adam_config(config.base.actor_learning_rate)),
+      actor_opt_(actor_, ch06::adam_config(config.base.actor_learning_rate)),
       critic1_opt_(critic1_, ch06::adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
       critic2_opt_(critic2_, ch06::adam_config(config.base.critic_learning_rate, config.base.critic_weight_decay)),
       noise_rng_(noise_rng) {
@@ -50,7 +50,7 @@ void Td3::draw_target_noise(Eigen::Index rows, Eigen::Index cols) {
 
 void Td3::checkpoint(rl::CheckpointState& state) {
   state.network(actor_, "actor.");
-  state.adam(actor_adam_, "actor.");
+  state.adam(actor_opt_.adam, "actor.");
   state.network(actor_target_, "actor_target.");
   ch06::checkpoint_critic(state, critic1_, &critic1_opt_, "critic1.");
   ch06::checkpoint_critic(state, critic2_, &critic2_opt_, "critic2.");

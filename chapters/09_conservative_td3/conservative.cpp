@@ -7,20 +7,12 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "stats/criterion_settings.hpp"
 
 namespace ch09 {
 
 void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons) {
-  cli.setting("--criterion", cons.criterion.name, "swap criterion (see the chapter's table of criteria)")
-      ->check(rl::one_of(rl::stats::criterion_names()));
-  cli.setting("--confidence", cons.criterion.confidence, "1 - delta: the confidence a swap needs")
-      ->check(rl::in_range(0, 1, rl::kOpen));
-  cli.setting("--margin", cons.criterion.margin, "margin criterion: eps (absolute; relative with --relative-margin)")
-      ->check(rl::in_range(0, 1e12));
-  cli.flag_setting("--relative-margin", cons.criterion.relative_margin, "margin: eps = margin * |target mean|");
-  cli.setting("--range", cons.range, "bernstein: the returns' range LO,HI (or LO HI)");
-  cli.setting("--bootstrap-resamples", cons.criterion.bootstrap_resamples, "bootstrap: resamples")
-      ->check(rl::in_range(1, 10000000));
+  rl::stats::add_criterion_settings(cli, cons.criterion, cons.range);  // the test: --criterion ... --range
   cli.setting("--swap-start", cons.swap_start,
               "environment steps before the first swap test; the target actor is averaged as in TD3 until then")
       ->check(rl::at_least(0));
@@ -46,9 +38,7 @@ void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons) {
 }
 
 void check_conservative_config(ConservativeConfig& cons, const ch06::LoopConfig& loop) {
-  if (cons.range.size() != 2) throw rl::UsageError("--range: needs two numbers LO,HI");
-  cons.criterion.range_low = cons.range[0];
-  cons.criterion.range_high = cons.range[1];
+  rl::stats::set_range(cons.criterion, cons.range);
   const std::string& name = cons.criterion.name;
   if (name == "bernstein" && !(cons.range[1] > cons.range[0]))
     throw rl::UsageError("--criterion bernstein needs --range LO,HI with LO < HI (the returns' known range)");

@@ -65,12 +65,14 @@ bool flat_tie(const rl::stats::Decision& d);
 // The trust-region actor step (Section 5's heuristic (i)): one Adam step of the actor on
 //   -(1/B) sum Q(s, pi(s)) + lambda (1/B) sum ||pi(s) - anchor(s)||^2,   anchor = the target actor,
 // through `critic`. The chain rule of chapter 06's actor_update with one more term in dLoss/da,
-// (2 lambda / B)(pi(s) - anchor(s)): eq. (9.7). Returns the whole loss. `scratch` holds the buffers.
+// (2 lambda / B)(pi(s) - anchor(s)): eq. (9.7). Returns the whole loss. `scratch` holds the two
+// buffers the plain step does not need (opt.dq holds dLoss/dQ, as there).
 struct TrustRegionScratch {
-  ch06::Matrix dq, da, anchor;
+  ch06::Matrix da, anchor;
 };
-float trust_region_actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, ch06::Critic& critic, rl::nn::Mlp& anchor,
-                                const ch06::Matrix& s, double lambda, TrustRegionScratch& scratch);
+float trust_region_actor_update(rl::nn::Mlp& actor, ch06::ActorOptimizer& opt, ch06::Critic& critic,
+                                rl::nn::Mlp& anchor, const ch06::Matrix& s, double lambda,
+                                TrustRegionScratch& scratch);
 
 class ConservativeRule {
  public:

@@ -6,8 +6,9 @@
 
 namespace ch09 {
 
-float trust_region_actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, ch06::Critic& critic, rl::nn::Mlp& anchor,
-                                const ch06::Matrix& s, double lambda, TrustRegionScratch& scratch) {
+float trust_region_actor_update(rl::nn::Mlp& actor, ch06::ActorOptimizer& opt, ch06::Critic& critic,
+                                rl::nn::Mlp& anchor, const ch06::Matrix& s, double lambda,
+                                TrustRegionScratch& scratch) {
   const Eigen::Index batch = s.cols();
   const float inv_b = 1.0f / static_cast<float>(batch);
   auto target_a = rl::nn::columns(scratch.anchor, actor.out(), batch);
@@ -16,14 +17,14 @@ float trust_region_actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, ch06::Cr
   const rl::nn::MatrixMap q = critic.forward(s, a);
   const float distance = (a - target_a).squaredNorm() * inv_b;    // (1/B) sum ||pi(s) - pi_theta-(s)||^2
   const float loss = -q.mean() + static_cast<float>(lambda) * distance;
-  rl::nn::MatrixMap dq = rl::nn::columns(scratch.dq, 1, batch);
+  rl::nn::MatrixMap dq = rl::nn::columns(opt.dq, 1, batch);
   dq.setConstant(-inv_b);
   auto da = rl::nn::columns(scratch.da, actor.out(), batch);
   da = critic.action_gradient(dq);                                // (6.3)'s part
   da += (2.0f * static_cast<float>(lambda) * inv_b) * (a - target_a);  // (9.7)'s new term
   actor.zero_grad();
   actor.backward(da);
-  adam.step(actor.parameters(), actor.gradients());
+  opt.adam.step(actor.parameters(), actor.gradients());
   return loss;
 }
 

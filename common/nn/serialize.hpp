@@ -33,9 +33,6 @@ struct NamedTensor {
 inline NamedTensor tensor(std::string name, Vector& v) {
   return {std::move(name), NamedTensor::kFloat32, v.data(), v.size(), 1};
 }
-inline NamedTensor tensor(std::string name, Matrix& m) {
-  return {std::move(name), NamedTensor::kFloat32, m.data(), m.rows(), m.cols()};
-}
 inline NamedTensor scalar(std::string name, std::int64_t& x) {
   return {std::move(name), NamedTensor::kInt64, &x, 1, 1};
 }

@@ -34,15 +34,15 @@ WelchResult welch_test(const Summary& x, const Summary& y, double shift = 0.0);
 // Needs as many returns on each side, at least 2 (std::invalid_argument otherwise).
 WelchResult paired_test(const std::vector<double>& online, const std::vector<double>& target);
 
+// A criterion's settings. Each one's doc is its --help text, in add_criterion_settings
+// (criterion_settings.cpp); range_low and range_high are --range's two numbers.
 struct CriterionConfig {
-  std::string name = "welch";     // welch, mean, margin, bernstein, bootstrap, paired
-  double confidence = 0.9;        // 1 - delta
-  double margin = 0.0;            // margin: eps (absolute), or a fraction of |mean_target| if relative
-  bool relative_margin = false;   // margin: eps = margin * |mean_target|. (The authors' code has a plain
-                                  // mean_online > 1.05 mean_target: relative margin 0.05 at confidence 0.5,
-                                  // for a positive target mean.)
-  double range_low = 0, range_high = 0;  // bernstein: the returns' known range [low, high]
-  int bootstrap_resamples = 10000;  // bootstrap: resamples of each side
+  std::string name = "welch";
+  double confidence = 0.9;
+  double margin = 0.0;
+  bool relative_margin = false;
+  double range_low = 0, range_high = 0;
+  int bootstrap_resamples = 10000;
 };
 
 struct Decision {

@@ -17,7 +17,7 @@ void ddpg_target(const Matrix& rewards, const Matrix& terminated, [[maybe_unused
   rl::exercise_not_implemented("6.1", "06_ddpg");
 }
 
-float actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, Critic& critic, const Matrix& s) {
+float actor_update(rl::nn::Mlp& actor, ActorOptimizer& opt, Critic& critic, const Matrix& s) {
   const Eigen::Index batch = s.cols();
   // EXERCISE 6.2: the actor update through the critic's action gradient, eq. (6.3)
   // TODO: write this part (see exercises/06_ddpg/README.md); delete the line below.

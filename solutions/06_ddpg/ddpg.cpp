@@ -19,23 +19,23 @@ void ddpg_target(const Matrix& rewards, const Matrix& terminated, [[maybe_unused
   // EXERCISE 6.1 END
 }
 
-float actor_update(rl::nn::Mlp& actor, rl::nn::Adam& adam, Critic& critic, const Matrix& s) {
+float actor_update(rl::nn::Mlp& actor, ActorOptimizer& opt, Critic& critic, const Matrix& s) {
   const Eigen::Index batch = s.cols();
   // EXERCISE 6.2 BEGIN: the actor update through the critic's action gradient, eq. (6.3)
   // HINT: loss = -(1/B) sum_j Q(s_j, pi(s_j)), so dLoss/dQ_j = -1/B for every column j.
   // HINT: a = actor.forward(s); q = critic.forward(s, a); da = critic.action_gradient(dq) gives
-  // HINT: dLoss/da (act x B); then actor.zero_grad(), actor.backward(da), adam.step(...).
+  // HINT: dLoss/da (act x B); then actor.zero_grad(), actor.backward(da), opt.adam.step(...).
+  // HINT: opt.dq is yours to hold dLoss/dQ: rl::nn::columns(opt.dq, 1, batch) sizes it once.
   // HINT: the critic's parameters must not change here: action_gradient leaves its gradients alone.
   const rl::nn::MatrixMap a = actor.forward(s);                    // (act x B), in [-1, 1]
   const rl::nn::MatrixMap q = critic.forward(s, a);                // (1 x B)
   const float loss = -q.mean();
-  thread_local Matrix dq_buffer;  // NOTE: kept between calls, so a training step allocates nothing
-  rl::nn::MatrixMap dq = rl::nn::columns(dq_buffer, 1, batch);
+  rl::nn::MatrixMap dq = rl::nn::columns(opt.dq, 1, batch);        // opt's buffer: sized once, then reused
   dq.setConstant(-1.0f / static_cast<float>(batch));               // dLoss/dQ
   const rl::nn::ConstRef da = critic.action_gradient(dq);         // dLoss/da = dLoss/dQ * dQ/da
   actor.zero_grad();
   actor.backward(da);                                              // dLoss/dtheta = dLoss/da * da/dtheta
-  adam.step(actor.parameters(), actor.gradients());
+  opt.adam.step(actor.parameters(), actor.gradients());
   return loss;
   // EXERCISE 6.2 END
 }

@@ -44,7 +44,7 @@ class Recorder final : public ch06::Agent {
  public:
   explicit Recorder(rl::Rng& rng)
       : actor_(ch06::make_actor(3, 2, {6}, "pytorch", rng)), actor_target_(ch06::make_actor(3, 2, {6}, "pytorch", rng)),
-        critic_(3, 2, {6}, 0), critic_target_(critic_), adam_(actor_.parameters().size(), ch06::adam_config(1e-2)) {
+        critic_(3, 2, {6}, 0), critic_target_(critic_), opt_(actor_, ch06::adam_config(1e-2)) {
     ch06::init_critic(critic_, "pytorch", rng);
     ch06::init_critic(critic_target_, "pytorch", rng);
   }
@@ -60,7 +60,7 @@ class Recorder final : public ch06::Agent {
   }
   bool actor_step_due() const override { return due; }
   ch06::Critic& actor_critic() override { return critic_; }
-  rl::nn::Adam& actor_optimizer() override { return adam_; }
+  ch06::ActorOptimizer& actor_optimizer() override { return opt_; }
   std::span<const ch06::CriticPair> critics() override {
     calls.push_back("critics");
     return {&pair_, 1};
@@ -74,7 +74,7 @@ class Recorder final : public ch06::Agent {
   rl::nn::Mlp actor_, actor_target_;
   ch06::Critic critic_, critic_target_;
   ch06::CriticPair pair_{&critic_, &critic_target_};
-  rl::nn::Adam adam_;
+  ch06::ActorOptimizer opt_;
 };
 
 }  // namespace
@@ -110,9 +110,9 @@ TEST_SUITE("ch06") {
     const Eigen::VectorXf critic_params = critic.nets()[0]->parameters();
     rl::nn::AdamConfig cfg;
     cfg.learning_rate = 1e-3;
-    rl::nn::Adam adam(actor.parameters().size(), cfg);
+    ch06::ActorOptimizer opt(actor, cfg);
 
-    const float loss = ch06::actor_update(actor, adam, critic, s);
+    const float loss = ch06::actor_update(actor, opt, critic, s);
     CHECK(loss == doctest::Approx(actor_loss_double(before, *critic.nets()[0], s)).epsilon(1e-5));
     // The critic is only read: its parameters are bit for bit the same.
     CHECK(critic.nets()[0]->parameters() == critic_params);
@@ -149,10 +149,10 @@ TEST_SUITE("ch06") {
     const Matrix s = rl::nn::uniform_matrix(4, 32, rng, -1, 1);
     rl::nn::AdamConfig cfg;
     cfg.learning_rate = 1e-2;
-    rl::nn::Adam adam(actor.parameters().size(), cfg);
-    const float first = ch06::actor_update(actor, adam, critic, s);
+    ch06::ActorOptimizer opt(actor, cfg);
+    const float first = ch06::actor_update(actor, opt, critic, s);
     float last = first;
-    for (int k = 0; k < 50; ++k) last = ch06::actor_update(actor, adam, critic, s);
+    for (int k = 0; k < 50; ++k) last = ch06::actor_update(actor, opt, critic, s);
     CHECK(last < first);
   }
   // Not an exercise: the loop's replay capacity (issue: --store-eval evicted training data early).
@@ -198,8 +198,8 @@ TEST_SUITE("ch06") {
     ch06::Critic moved(agent.critic_);
     moved.nets()[0]->parameters().array() += 0.05f;
     rl::nn::Mlp expected_actor(agent.actor_);
-    rl::nn::Adam expected_adam(expected_actor.parameters().size(), ch06::adam_config(1e-2));
-    const float expected_loss = ch06::actor_update(expected_actor, expected_adam, moved, b.obs);
+    ch06::ActorOptimizer expected_opt(expected_actor, ch06::adam_config(1e-2));
+    const float expected_loss = ch06::actor_update(expected_actor, expected_opt, moved, b.obs);
 
     agent.calls.clear();
     agent.due = true;

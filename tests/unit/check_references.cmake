@@ -29,6 +29,11 @@ Missing path: `bash src/missing.sh`.
 Outside: [up](../elsewhere.md).
 Not added: [new](docs/untracked.md).
 Functions: `main()` and `rl::helper()` are in the sources, `std::sort()` is a library's, `gone_function()` is nowhere.
+
+| Eq. | Function | File |
+|---|---|---|
+| (1.1) | `rl::helper` | `src/main.cpp` |
+| (1.2) | `renamed_helper` | `src/main.cpp` |
 ]=])
 file(WRITE "${repo}/docs/notes.md" "# The notes\n\nBack to the [guide](../README.md#guide).\n")
 set(outside "shar")
@@ -58,6 +63,7 @@ set(expected
   "README.md:20: link (../elsewhere.md) leads outside the repository"
   "README.md:21: link (docs/untracked.md): docs/untracked.md is not tracked by git"
   "README.md:22: `gone_function()`: no function gone_function is called or defined in the project's C++ sources"
+  "README.md:27: `renamed_helper`: no function renamed_helper is called or defined in the project's C++ sources"
   "src/main.cpp:1: names ${outside}ed/, a folder outside the repository"
   "docs/typo.md:3: a control character (0x08) at column 11: remove it or write it as an escape"
   "docs/typo.md:5: a control character (0x09) at column 12: remove it or write it as an escape"

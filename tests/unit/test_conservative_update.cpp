@@ -63,10 +63,10 @@ TEST_SUITE("conservative_update") {
     frozen.learning_rate = 0;  // the step leaves the parameters as they are and the gradient in actor.gradients()
     for (const double lambda : {0.0, 0.5, 4.0}) {
       CAPTURE(lambda);
-      rl::nn::Adam adam(actor.parameters().size(), frozen);
+      ch06::ActorOptimizer opt(actor, frozen);
       ch09::TrustRegionScratch scratch;
       const Eigen::VectorXd theta = actor.parameters().cast<double>();
-      const float loss = ch09::trust_region_actor_update(actor, adam, critic, anchor, s, lambda, scratch);
+      const float loss = ch09::trust_region_actor_update(actor, opt, critic, anchor, s, lambda, scratch);
       REQUIRE(actor.parameters().cast<double>() == theta);
       const double expected = trust_region_loss(actor, theta, *critic.nets()[0], sd, anchor_a, lambda);
       CHECK_MESSAGE(static_cast<double>(loss) == doctest::Approx(expected).epsilon(1e-5),
@@ -96,8 +96,7 @@ TEST_SUITE("conservative_update") {
     const Matrix s = rl::nn::uniform_matrix(3, 5, rng, -1, 1);
     ch09::TrustRegionScratch scratch;
     rl::nn::Mlp plain(actor), with_zero(actor), with_term(actor);
-    rl::nn::Adam a1(actor.parameters().size(), {}), a2(actor.parameters().size(), {}),
-        a3(actor.parameters().size(), {});
+    ch06::ActorOptimizer a1(actor, {}), a2(actor, {}), a3(actor, {});
     ch06::actor_update(plain, a1, critic, s);
     ch09::trust_region_actor_update(with_zero, a2, critic, anchor, s, 0.0, scratch);
     ch09::trust_region_actor_update(with_term, a3, critic, anchor, s, 1.0, scratch);

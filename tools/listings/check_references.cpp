@@ -2,7 +2,7 @@
 //   check_references ROOT
 // The files are those `git ls-files` lists (a fresh clone has nothing else); a checker run outside
 // a git checkout (no ROOT/.git) says so and exits 0. One line per problem, FILE:LINE: what is wrong;
-// exit 1 if any. Four checks:
+// exit 1 if any. Five checks:
 //  links    every relative Markdown link or image, [text](path), [text](path#anchor), (#anchor) and
 //           [label]: path, in a tracked .md file names a tracked file or folder, and its anchor is a
 //           heading of the target .md file (GitHub's slug: lowercase, punctuation but '-' and '_'
@@ -22,6 +22,11 @@
 //           tests/ is not checked, its inputs may be bad on purpose.
 //  width    no line of a tracked C++ file is longer than 120 characters (.clang-format's limit);
 //           exercises/ is not checked: exgen writes it.
+//  functions a backticked call with empty parentheses (`name()`, `ns::Class::name()`) names a function
+//           that the tracked C++ sources call or define; so does every backticked name (`name`,
+//           `Class::name`) in a row of an equation map, a table row that starts `| (N.M)`, such as
+//           the chapters' "The equations in the code". Library namespaces (std::, Eigen::, ...) are
+//           not checked.
 
 #include <algorithm>
 #include <cctype>
@@ -399,7 +404,25 @@ struct Checker {
           {md, line, fmt::format("link ({}): {} has no heading or <a id> with anchor #{}", dest, target, anchor)});
   }
 
-  void check_code_span(const std::string& md, int line, const std::string& span) {
+  // A code span that is one name, `name` or `ns::Class::name`: its last name; else "".
+  static std::string bare_name(const std::string& span) {
+    static const std::regex name(R"(^(?:[A-Za-z_][A-Za-z0-9_]*::)*([A-Za-z_][A-Za-z0-9_]*)$)");
+    std::smatch m;
+    return std::regex_match(span, m, name) ? m[1].str() : "";
+  }
+
+  // A row of an equation map, `| (6.1) | ... | `function` | ...`: its names are functions.
+  static bool equation_map_row(const std::string& line) {
+    static const std::regex row(R"(^\|\s*\([0-9]+\.[0-9]+\))");
+    return std::regex_search(line, row);
+  }
+
+  void check_code_span(const std::string& md, int line, const std::string& span, bool map_row) {
+    if (const std::string f = map_row ? bare_name(span) : ""; !f.empty()) {
+      ++functions;
+      function_spans.push_back({{md, line, "`" + span + "`"}, f});
+      return;
+    }
     if (const std::string f = function_name(span); !f.empty()) {
       ++functions;
       function_spans.push_back({{md, line, "`" + span + "`"}, f});
@@ -429,7 +452,9 @@ struct Checker {
       if (fenced[i]) continue;
       const int line = static_cast<int>(i) + 1;
       for (const std::string& dest : link_destinations(without_code(lines[i]))) check_link(md, line, dest);
-      for (const auto& [b, e] : code_spans(lines[i])) check_code_span(md, line, lines[i].substr(b, e - b));
+      const bool map_row = equation_map_row(lines[i]);
+      for (const auto& [b, e] : code_spans(lines[i]))
+        check_code_span(md, line, lines[i].substr(b, e - b), map_row);
     }
   }
 

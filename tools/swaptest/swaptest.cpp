@@ -1,6 +1,6 @@
 // swaptest: run a swap criterion of Conservative TD3 on two files of returns (one number per line;
 // online first, target second) and print one JSON object with the decision.
-//   swaptest --criterion welch [--confidence 0.9] [--margin E] [--relative-margin] [--range LO HI]
+//   swaptest --criterion welch [--confidence 0.9] [--margin E] [--relative-margin] [--range LO,HI]
 //            [--bootstrap-resamples N] [--seed S] ONLINE TARGET
 #include <cmath>
 #include <iostream>
@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "io/cli.hpp"
 #include "io/number_rows.hpp"
+#include "stats/criterion_settings.hpp"
 #include "stats/swap_test.hpp"
 
 namespace {
@@ -32,31 +33,17 @@ nlohmann::json number_or_null(std::optional<double> x) {
 int main(int argc, char** argv) {
   const std::string program = rl::program_name(argv[0]);
   return rl::run_main(program, [&]() -> int {
-    CLI::App app("Run a Conservative TD3 swap criterion on two files of returns (online, target)", program);
+    rl::Cli cli(program, "Run a Conservative TD3 swap criterion on two files of returns (online, target)");
     rl::stats::CriterionConfig c;
+    std::vector<double> range = {0.0, 0.0};
+    rl::stats::add_criterion_settings(cli, c, range);  // the same settings, and help, as chapter 09's
     std::string online_file, target_file;
-    std::vector<double> range;
     std::uint64_t seed = 1;
-    app.add_option("--criterion", c.name, "welch, mean, margin, bernstein, bootstrap or paired")
-        ->check(CLI::IsMember(rl::stats::criterion_names()));
-    app.add_option("--confidence", c.confidence, "1 - delta")->check(rl::in_range(0, 1, rl::kOpen));
-    app.add_option("--margin", c.margin,
-                   "margin: eps >= 0 (absolute, or a fraction of |target mean| with --relative-margin)")
-        ->check(rl::in_range(0, 1e12));
-    app.add_flag("--relative-margin", c.relative_margin, "margin relative to the target mean");
-    app.add_option("--range", range, "bernstein: LO HI (or LO,HI), the returns' known range")
-        ->expected(2)
-        ->delimiter(',');
-    app.add_option("--bootstrap-resamples", c.bootstrap_resamples, "bootstrap: resamples")
-        ->check(CLI::Range(1, 10000000));
-    app.add_option("--seed", seed, "bootstrap: seed");
-    app.add_option("ONLINE", online_file, "file of the online actor's returns")->required();
-    app.add_option("TARGET", target_file, "file of the target actor's returns")->required();
-    rl::parse_app(app, argc, argv);
-    if (range.size() == 2) {
-      c.range_low = range[0];
-      c.range_high = range[1];
-    }
+    cli.app().add_option("--seed", seed, "bootstrap: seed")->capture_default_str();
+    cli.app().add_option("ONLINE", online_file, "file of the online actor's returns")->required();
+    cli.app().add_option("TARGET", target_file, "file of the target actor's returns")->required();
+    cli.parse(argc, argv);
+    rl::stats::set_range(c, range);
     const auto online = read_returns(online_file), target = read_returns(target_file);
     rl::Rng rng = rl::Rng::stream(seed, "swaptest/bootstrap");
     rl::stats::Decision d;
