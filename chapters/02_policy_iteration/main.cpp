@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
     if (rl::RunFolder::finished_already(run, default_path)) return 0;  // --resume of a finished run
     rl::exit_if_dry_run(cli, run);  // every setting checked: print the config.toml, write nothing
     const auto start_time = std::chrono::steady_clock::now();
-    const ch02::Policy pi0(static_cast<std::size_t>(mdp.n_states), 0);
+    const ch02::Policy pi0(mdp.n_states, 0);
     const auto evaluation = cfg.evaluation == "exact" ? ch02::Evaluation::kExact : ch02::Evaluation::kIterative;
 
     // 1. Policy Iteration with the chosen settings, and v* from a reference run (exact evaluation,

@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
         const Matrix* w = nullptr;
         if (cfg.prioritized) {
           // Stratified proportional sampling: one draw from each of B equal slices of the total.
-          std::vector<std::int64_t> indices(static_cast<std::size_t>(cfg.batch_size));
+          std::vector<std::int64_t> indices(cfg.batch_size);
           const double slice = tree.total() / cfg.batch_size;
           double max_w = 0;
           for (int j = 0; j < cfg.batch_size; ++j) {

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
       std::vector<double> returns, lengths;
       rl::RewardTerms total_terms;
       int terminated = 0;
-      std::vector<double> action(static_cast<std::size_t>(task->act_dim()));
+      std::vector<double> action(task->act_dim());
       for (int e = 0; e < cfg.episodes; ++e) {
         task->reset(reset_rng);
         rl::RewardTerms terms;

@@ -306,13 +306,13 @@ Loop::Loop(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       evaluator_(*task_, std::max(cfg.eval_episodes, cfg.report_episodes), cfg.eval_threads), rng_(run.seed),
       buffer_(obs_dim_, act_dim_, replay_capacity(cfg, task_->max_episode_steps())),
       checkpoints_(folder.file("checkpoints")), obs_column_(obs_dim_, 1),
-      obs_f_(static_cast<std::size_t>(obs_dim_)), action_(static_cast<std::size_t>(act_dim_)),
-      next_obs_f_(static_cast<std::size_t>(obs_dim_)), env_action_(static_cast<std::size_t>(act_dim_)),
-      sink_obs_(static_cast<std::size_t>(obs_dim_)), sink_next_(static_cast<std::size_t>(obs_dim_)),
-      sink_action_(static_cast<std::size_t>(act_dim_)) {
+      obs_f_(obs_dim_), action_(act_dim_),
+      next_obs_f_(obs_dim_), env_action_(act_dim_),
+      sink_obs_(obs_dim_), sink_next_(obs_dim_),
+      sink_action_(act_dim_) {
   if (agent.actor().in() != obs_dim_ || agent.actor().out() != act_dim_)
     throw std::logic_error("train: the agent's networks do not fit the task");
-  s_.ou.assign(static_cast<std::size_t>(act_dim_), 0.0);
+  s_.ou.assign(act_dim_, 0.0);
   // Everything a checkpoint saves, each part registering its own (the order is the file's).
   agent_.checkpoint(checkpoint_);
   rng_.checkpoint(checkpoint_);

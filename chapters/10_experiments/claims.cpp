@@ -391,7 +391,7 @@ std::string power_table(int seeds, int trials, std::uint64_t seed) {
   for (const double d : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0}) {
     int yes = 0, opposite = 0;
     for (int t = 0; t < trials; ++t) {
-      std::vector<double> x(static_cast<std::size_t>(seeds)), y(static_cast<std::size_t>(seeds));
+      std::vector<double> x(seeds), y(seeds);
       for (auto& v : x) v = rng.normal(d, 1.0);
       for (auto& v : y) v = rng.normal(0.0, 1.0);
       const Verdict v = judge(x, y, true);

@@ -79,7 +79,7 @@ void CheckpointFolder::write(std::int64_t step, const std::function<void(const f
   fs::remove_all(final_dir);
   fs::rename(tmp, final_dir);  // the checkpoint exists, complete, from here on
   const auto all = checkpoints_in(dir_);
-  for (std::size_t i = static_cast<std::size_t>(keep_); i < all.size(); ++i) fs::remove_all(all[i].second);
+  for (std::size_t i = keep_; i < all.size(); ++i) fs::remove_all(all[i].second);
 }
 
 std::string CheckpointFolder::verify(const fs::path& checkpoint) {

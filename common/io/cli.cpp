@@ -185,16 +185,21 @@ void parse_app(CLI::App& app, int argc, const char* const* argv) {
   }
 }
 
-void Cli::parse_once(const std::vector<std::string>& args) {
+void Cli::show_help(Help help) const {
+  std::cout << (help == Help::kAll ? app_.help("", CLI::AppFormatMode::All) : app_.help());
+  throw Exit{0};
+}
+
+Cli::Help Cli::parse_once(const std::vector<std::string>& args, bool defer_help) {
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them in reverse
   try {
     app_.parse(reversed);
   } catch (const CLI::CallForHelp&) {
-    std::cout << app_.help();
-    throw Exit{0};
+    if (defer_help) return Help::kShort;
+    show_help(Help::kShort);
   } catch (const CLI::CallForAllHelp&) {
-    std::cout << app_.help("", CLI::AppFormatMode::All);
-    throw Exit{0};
+    if (defer_help) return Help::kAll;
+    show_help(Help::kAll);
   } catch (const CLI::ConfigError& e) {
     std::string what = e.what();
     const std::string prefix = "INI was not able to parse ";
@@ -212,17 +217,19 @@ void Cli::parse_once(const std::vector<std::string>& args) {
     }
     throw UsageError(what);
   }
+  return Help::kNone;
 }
 
 void Cli::parse(int argc, const char* const* argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (preset_name_) {
-    // So that --help shows the defaults of the preset the command line names.
-    base_defaults_ = settings_json();
-    apply_preset(flag_value(argc, argv, "--preset", *preset_name_));
+  if (preset_name_) base_defaults_ = settings_json();
+  // With presets, --help waits until the parse has found the preset (on the command line or in a
+  // --config file), so that it shows that preset's values as the defaults.
+  if (const Help help = parse_once(args, preset_name_ != nullptr); help != Help::kNone) {
+    apply_preset(*preset_name_);
     for (const auto& r : records_) r.option->capture_default_str();
+    show_help(help);
   }
-  parse_once(args);
 
   std::filesystem::path saved_path;
   if (has_run_options_ && run_.resume) {
@@ -340,16 +347,6 @@ int run_main(const std::string& program, const std::function<int()>& body) {
   } catch (const std::exception& e) {
     return report("error", e, kExitInternal);
   }
-}
-
-std::string flag_value(int argc, const char* const* argv, const std::string& name, const std::string& fallback) {
-  std::string value = fallback;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == name && i + 1 < argc) value = argv[++i];
-    else if (arg.rfind(name + "=", 0) == 0) value = arg.substr(name.size() + 1);
-  }
-  return value;
 }
 
 }  // namespace rl

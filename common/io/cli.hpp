@@ -33,12 +33,14 @@ struct Exit {
   int code;
 };
 
+// What Cli::run_options() fills: --seed, --out, --resume, --quiet and --dry-run. Each field's doc
+// is its flag's --help text, in run_options() (cli.cpp).
 struct RunOptions {
-  std::uint64_t seed = 1;           // the run's only seed; every random stream derives from it
-  std::filesystem::path out;        // the run folder; empty means the chapter's default folder
-  bool resume = false;              // continue the run in --out with its saved settings
-  bool quiet = false;               // no progress line
-  bool dry_run = false;             // check everything, print config.toml, write nothing
+  std::uint64_t seed = 1;
+  std::filesystem::path out;  // empty: the chapter's default folder
+  bool resume = false;
+  bool quiet = false;
+  bool dry_run = false;
 };
 
 // A preset: named defaults for some settings, as data. `settings` maps config-file keys
@@ -148,7 +150,7 @@ class Cli {
   // --preset NAME, bound to `name` (its default), choosing among `table`: register it before the
   // settings the presets name. parse() applies the chosen preset's settings as defaults, whether
   // NAME came from the command line, a --config file or a resumed run's config.toml; --help shows
-  // the values of the preset named on the command line.
+  // the values of the preset named on the command line or in a --config file as the defaults.
   CLI::Option* presets(std::string& name, std::vector<Preset> table);
 
   // Adds --seed, --out, --resume, --config, --quiet and --dry-run, and returns the values they fill.
@@ -183,7 +185,10 @@ class Cli {
   }
   void add_record(const std::string& flag, CLI::Option* option, std::function<std::string()> toml,
                   std::function<nlohmann::json()> json, std::function<void(const nlohmann::json&)> assign);
-  void parse_once(const std::vector<std::string>& args);
+  enum class Help { kNone, kShort, kAll };
+  // One CLI11 parse. --help prints and ends the program, unless defer_help: then it is returned.
+  Help parse_once(const std::vector<std::string>& args, bool defer_help = false);
+  [[noreturn]] void show_help(Help help) const;
   void apply_preset(const std::string& name);  // the base defaults, then the preset's settings
   void check_resume(const std::filesystem::path& saved_path) const;
 
@@ -213,10 +218,6 @@ void parse_app(CLI::App& app, int argc, const char* const* argv);
 
 // The program's name as it was invoked (the file name of argv[0]), for messages and --help.
 std::string program_name(const char* argv0);
-
-// The value of `--name VALUE` or `--name=VALUE` in argv (the last one wins), or `fallback`. For
-// presets, which must set defaults before the other flags are registered.
-std::string flag_value(int argc, const char* const* argv, const std::string& name, const std::string& fallback);
 
 // --dry-run: prints the settings (config.toml's text) and ends the program with exit code 0. Call
 // it after every check of the settings and before anything is written.

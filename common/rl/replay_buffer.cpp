@@ -45,7 +45,7 @@ void ReplayBuffer::add(const float* obs, const float* action, float reward, cons
 
 void ReplayBuffer::sample(int batch_size, Rng& rng, Batch& out) const {
   if (size_ == 0) throw std::logic_error("ReplayBuffer::sample: the buffer is empty");
-  out.indices.resize(static_cast<std::size_t>(batch_size));
+  out.indices.resize(batch_size);
   for (auto& index : out.indices) index = static_cast<std::int64_t>(rng.uniform_int(static_cast<std::uint64_t>(size_)));
   gather(out.indices, out);
 }

@@ -17,7 +17,7 @@ class SumTree {
 
   std::int64_t capacity() const { return capacity_; }
   double total() const { return nodes_[0]; }
-  double priority(std::int64_t leaf) const { return nodes_[static_cast<std::size_t>(leaf_node(leaf))]; }
+  double priority(std::int64_t leaf) const { return nodes_[leaf_node(leaf)]; }
   double max_priority() const { return max_priority_; }  // the largest priority ever set
 
   // Sets leaf `leaf` to `priority` (>= 0) and repairs the sums on its path to the root. Exercise 4.3.

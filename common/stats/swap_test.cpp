@@ -76,7 +76,7 @@ void bootstrap_criterion(const Test& t, Decision& d) {
   need(d.online, 1, t.c.name, "online");
   need(d.target, 1, t.c.name, "target");
   if (t.c.bootstrap_resamples < 1) throw std::invalid_argument("bootstrap: needs at least one resample");
-  std::vector<double> diffs(static_cast<std::size_t>(t.c.bootstrap_resamples));
+  std::vector<double> diffs(t.c.bootstrap_resamples);
   auto resampled_mean = [&rng = t.rng](const std::vector<double>& v) {
     double s = 0;
     for (std::size_t i = 0; i < v.size(); ++i) s += v[rng.uniform_int(v.size())];

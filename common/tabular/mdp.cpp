@@ -92,8 +92,8 @@ Mdp empty_grid_mdp(std::string name, const std::vector<std::string>& map) {
   m.n_states = static_cast<int>(map.size() * map[0].size());
   m.n_actions = 4;
   m.action_names = {"left", "down", "right", "up"};
-  m.outcomes.resize(static_cast<std::size_t>(m.n_states * m.n_actions));
-  m.terminal.assign(static_cast<std::size_t>(m.n_states), false);
+  m.outcomes.resize(m.n_states * m.n_actions);
+  m.terminal.assign(m.n_states, false);
   return m;
 }
 
@@ -109,7 +109,7 @@ Mdp frozen_lake(const std::vector<std::string>& map, bool slippery) {
     const bool absorbing = letter == 'H' || letter == 'G';
     m.terminal[s] = absorbing;
     for (int a = 0; a < 4; ++a) {
-      auto& list = m.outcomes[static_cast<std::size_t>(s * 4 + a)];
+      auto& list = m.outcomes[s * 4 + a];
       if (absorbing) {
         list.push_back({s, 1.0, 0.0});
         continue;
@@ -120,7 +120,7 @@ Mdp frozen_lake(const std::vector<std::string>& map, bool slippery) {
       const double p = slippery ? 1.0 / 3.0 : 1.0;
       for (int d = first; d <= last; ++d) {
         const int next = grid_move(row, col, (a + d + 4) % 4, rows, cols);
-        const char next_letter = map[static_cast<std::size_t>(next / cols)][static_cast<std::size_t>(next % cols)];
+        const char next_letter = map[next / cols][next % cols];
         const double reward = next_letter == 'G' ? 1.0 : 0.0;
         auto same = std::find_if(list.begin(), list.end(), [&](const Outcome& o) { return o.next == next; });
         if (same != list.end()) same->prob += p;
@@ -137,7 +137,7 @@ Mdp gridworld() {
     const bool absorbing = s == 0 || s == 15;
     m.terminal[s] = absorbing;
     for (int a = 0; a < 4; ++a) {
-      auto& list = m.outcomes[static_cast<std::size_t>(s * 4 + a)];
+      auto& list = m.outcomes[s * 4 + a];
       if (absorbing) list.push_back({s, 1.0, 0.0});
       else list.push_back({grid_move(s / 4, s % 4, a, 4, 4), 1.0, -1.0});
     }

@@ -31,7 +31,7 @@ struct Mdp {
   std::vector<std::string> action_names;       // one per action
   std::vector<std::string> grid;               // map rows, if the MDP is a grid ("" otherwise)
 
-  const std::vector<Outcome>& at(int s, int a) const { return outcomes[static_cast<std::size_t>(s * n_actions + a)]; }
+  const std::vector<Outcome>& at(int s, int a) const { return outcomes[s * n_actions + a]; }
   Eigen::MatrixXd expected_reward() const;  // r(s, a) = sum_s' P(s'|s,a) reward, (S x A)
   double reward_min() const;                // over all transitions with positive probability
   double reward_max() const;

@@ -17,8 +17,8 @@ Mdp sized_mdp(const std::filesystem::path& path, int states, int actions) {
   m.name = path.stem().string();
   m.n_states = states;
   m.n_actions = actions;
-  m.outcomes.resize(static_cast<std::size_t>(states * actions));
-  m.terminal.assign(static_cast<std::size_t>(states), false);
+  m.outcomes.resize(states * actions);
+  m.terminal.assign(states, false);
   for (int a = 0; a < actions; ++a) m.action_names.push_back(std::to_string(a));
   return m;
 }
@@ -75,7 +75,7 @@ Mdp load_text(const std::filesystem::path& path) {
     if (next < 0 || next >= states)
       throw UsageError(fmt::format("{}: next state {} is not in 0..{}", where(), next, states - 1));
     if (!(prob >= 0 && prob <= 1)) throw UsageError(fmt::format("{}: probability {} is not in [0, 1]", where(), prob));
-    m.outcomes[static_cast<std::size_t>(s * actions + a)].push_back({static_cast<int>(next), prob, reward});
+    m.outcomes[s * actions + a].push_back({static_cast<int>(next), prob, reward});
   }
   if (!sized) throw UsageError(file + ": no transitions (see common/README.md for the format)");
   for (long s : terminal) {
@@ -140,7 +140,7 @@ Mdp load_json(const std::filesystem::path& path) {
     if (next < 0 || next >= states)
       throw UsageError(fmt::format("{}: {}.next: {} is not in 0..{}", file, field, next, states - 1));
     if (!(prob >= 0 && prob <= 1)) throw UsageError(fmt::format("{}: {}.prob: {} is not in [0, 1]", file, field, prob));
-    m.outcomes[static_cast<std::size_t>(s * actions + a)].push_back({static_cast<int>(next), prob, reward});
+    m.outcomes[s * actions + a].push_back({static_cast<int>(next), prob, reward});
   }
   if (j.contains("terminal")) {
     const auto& term = j["terminal"];

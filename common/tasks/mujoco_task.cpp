@@ -57,8 +57,8 @@ MujocoTask::MujocoTask(const Spec& spec, const TaskOptions& options)
     act_low_.push_back(m->actuator_ctrlrange[2 * i]);
     act_high_.push_back(m->actuator_ctrlrange[2 * i + 1]);
   }
-  obs_.assign(static_cast<std::size_t>(obs_dim_), 0.0);
-  action_buffer_.assign(static_cast<std::size_t>(m->nu), 0.0);
+  obs_.assign(obs_dim_, 0.0);
+  action_buffer_.assign(m->nu, 0.0);
 }
 
 MujocoTask::MujocoTask(const MujocoTask& other)
@@ -222,7 +222,7 @@ void MujocoTask::checkpoint(CheckpointState& checkpoint) {
     std::int64_t steps = 0;
   };
   Staged& st = checkpoint.hold(Staged{state(), 0});  // sized now: the checkpoint points at the vectors
-  st.s.obs.assign(static_cast<std::size_t>(obs_dim_), 0.0);
+  st.s.obs.assign(obs_dim_, 0.0);
   checkpoint.i64("task.steps", st.steps);
   checkpoint.boolean("task.done", st.s.done);
   checkpoint.f64("task.time", st.s.time);

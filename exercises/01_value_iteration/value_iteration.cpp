@@ -23,7 +23,7 @@ Vector bellman_optimality_backup(const rl::Mdp& mdp, const Vector& v, double gam
 }
 
 Policy greedy_policy(const Matrix& q, double tie_tolerance) {
-  Policy policy(static_cast<std::size_t>(q.rows()), 0);
+  Policy policy(q.rows(), 0);
   for (Eigen::Index s = 0; s < q.rows(); ++s) {
     const double best = q.row(s).maxCoeff();
     Eigen::Index a = 0;

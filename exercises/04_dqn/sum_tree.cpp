@@ -12,7 +12,7 @@ namespace rl {
 SumTree::SumTree(std::int64_t capacity) : capacity_(capacity), leaves_(1) {
   if (capacity <= 0) throw std::invalid_argument("SumTree: capacity must be positive");
   while (leaves_ < capacity) leaves_ *= 2;
-  nodes_.assign(static_cast<std::size_t>(2 * leaves_ - 1), 0.0);
+  nodes_.assign(2 * leaves_ - 1, 0.0);
 }
 
 void SumTree::update(std::int64_t leaf, double priority) {
@@ -31,7 +31,7 @@ std::int64_t SumTree::find(double u) const {
   rl::exercise_not_implemented("4.4", "04_dqn");
   // Rounding can leave u just past the last positive leaf; step back to a leaf with priority.
   std::int64_t leaf = std::min(node - (leaves_ - 1), capacity_ - 1);
-  while (leaf > 0 && nodes_[static_cast<std::size_t>(leaf_node(leaf))] <= 0) --leaf;
+  while (leaf > 0 && nodes_[leaf_node(leaf)] <= 0) --leaf;
   return leaf;
 }
 

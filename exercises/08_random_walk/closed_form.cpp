@@ -10,7 +10,7 @@ namespace ch08 {
 
 std::vector<double> stationary_closed_form(double q, int bins) {
   if (!(q >= 0 && q <= 1) || bins < 1) throw std::invalid_argument("stationary_closed_form: q in [0, 1], bins >= 1");
-  std::vector<double> p(static_cast<std::size_t>(bins), 0.0);
+  std::vector<double> p(bins, 0.0);
   // EXERCISE 8.1: the stationary distribution in closed form, eq. (8.2)
   // TODO: write this part (see exercises/08_random_walk/README.md); delete the line below.
   rl::exercise_not_implemented("8.1", "08_random_walk");

@@ -164,7 +164,7 @@ Interval probability_of_improvement_interval(const Groups& x, const Groups& y, d
   check_resamples(resamples, "probability_of_improvement_interval");
   Rng rng = Rng::stream(seed, "probability_of_improvement");
   Groups bx = x, by = y;
-  std::vector<double> stats(static_cast<std::size_t>(resamples));
+  std::vector<double> stats(resamples);
   for (double& s : stats) {
     resample_into(x, bx, rng);
     resample_into(y, by, rng);

@@ -104,7 +104,7 @@ PolicyIterationResult policy_iteration(const rl::Mdp& mdp, double gamma, Evaluat
 std::vector<ApiStep> approximate_policy_iteration(const rl::Mdp& mdp, double gamma, double epsilon, int iterations,
                                                   ApiNoise noise, const Vector& v_star, rl::Rng& rng) {
   std::vector<ApiStep> steps;
-  Policy pi(static_cast<std::size_t>(mdp.n_states), 0);
+  Policy pi(mdp.n_states, 0);
   for (int k = 0; k <= iterations; ++k) {
     const Vector v = evaluate_policy_exact(mdp, pi, gamma);  // the true v^{pi_k}
     steps.push_back({k, (v_star - v).lpNorm<Eigen::Infinity>()});

@@ -53,7 +53,7 @@ Dqn::Dqn(int obs_dim, int actions, const DqnConfig& config, rl::Rng& init_rng)
 
 void Dqn::greedy(const Matrix& obs, std::vector<int>& actions) {
   const auto q = q_.forward(obs);  // (A x N)
-  actions.resize(static_cast<std::size_t>(obs.cols()));
+  actions.resize(obs.cols());
   for (Eigen::Index j = 0; j < q.cols(); ++j) {
     Eigen::Index best = 0;
     q.col(j).maxCoeff(&best);

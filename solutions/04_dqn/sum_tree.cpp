@@ -11,7 +11,7 @@ namespace rl {
 SumTree::SumTree(std::int64_t capacity) : capacity_(capacity), leaves_(1) {
   if (capacity <= 0) throw std::invalid_argument("SumTree: capacity must be positive");
   while (leaves_ < capacity) leaves_ *= 2;
-  nodes_.assign(static_cast<std::size_t>(2 * leaves_ - 1), 0.0);
+  nodes_.assign(2 * leaves_ - 1, 0.0);
 }
 
 void SumTree::update(std::int64_t leaf, double priority) {
@@ -26,7 +26,7 @@ void SumTree::update(std::int64_t leaf, double priority) {
   while (node > 0) {
     node = (node - 1) / 2;
     nodes_[node] =
-        nodes_[static_cast<std::size_t>(2 * node + 1)] + nodes_[static_cast<std::size_t>(2 * node + 2)];
+        nodes_[2 * node + 1] + nodes_[2 * node + 2];
   }
   // EXERCISE 4.3 END
 }
@@ -50,7 +50,7 @@ std::int64_t SumTree::find(double u) const {
   // EXERCISE 4.4 END
   // Rounding can leave u just past the last positive leaf; step back to a leaf with priority.
   std::int64_t leaf = std::min(node - (leaves_ - 1), capacity_ - 1);
-  while (leaf > 0 && nodes_[static_cast<std::size_t>(leaf_node(leaf))] <= 0) --leaf;
+  while (leaf > 0 && nodes_[leaf_node(leaf)] <= 0) --leaf;
   return leaf;
 }
 

@@ -9,7 +9,7 @@ namespace ch08 {
 
 std::vector<double> stationary_closed_form(double q, int bins) {
   if (!(q >= 0 && q <= 1) || bins < 1) throw std::invalid_argument("stationary_closed_form: q in [0, 1], bins >= 1");
-  std::vector<double> p(static_cast<std::size_t>(bins), 0.0);
+  std::vector<double> p(bins, 0.0);
   // EXERCISE 8.1 BEGIN: the stationary distribution in closed form, eq. (8.2)
   // HINT: detailed balance: P(k + 1) (1 - q) = P(k) q, so P(k) is proportional to r^k, r = q / (1 - q).
   // HINT: normalise by the geometric sum (1 - r^(K+1)) / (1 - r); r = 1 (q = 1/2) is uniform.

@@ -137,7 +137,7 @@ Interval stratified_bootstrap(const Groups& groups, const GroupStatistic& statis
   // HINT: task's seeds drawn with replacement, the task keeping its size), and keep statistic(copy).
   // HINT: return percentile_interval(statistic(groups), the kept values, confidence).
   Groups buffer = groups;
-  std::vector<double> stats(static_cast<std::size_t>(resamples));
+  std::vector<double> stats(resamples);
   for (double& s : stats) {
     resample_into(groups, buffer, rng);
     s = statistic(buffer);
@@ -177,7 +177,7 @@ Interval probability_of_improvement_interval(const Groups& x, const Groups& y, d
   check_resamples(resamples, "probability_of_improvement_interval");
   Rng rng = Rng::stream(seed, "probability_of_improvement");
   Groups bx = x, by = y;
-  std::vector<double> stats(static_cast<std::size_t>(resamples));
+  std::vector<double> stats(resamples);
   for (double& s : stats) {
     resample_into(x, bx, rng);
     resample_into(y, by, rng);

@@ -106,7 +106,7 @@ TEST_SUITE("ch02") {
       for (const bool slippery : {true, false}) {
         const rl::Mdp m = rl::make_tabular_task(task, slippery);
         const double gamma = 0.99;
-        const Policy pi0(static_cast<std::size_t>(m.n_states), 0);
+        const Policy pi0(m.n_states, 0);
         const auto exact = ch02::policy_iteration(m, gamma, ch02::Evaluation::kExact, 1e-12, 1000, pi0);
         const auto iterative = ch02::policy_iteration(m, gamma, ch02::Evaluation::kIterative, 1e-12, 1000, pi0);
         const auto vi = ch01::value_iteration(m, gamma, 1e-12, Vector::Zero(m.n_states), 10000000);

@@ -84,7 +84,7 @@ TEST_SUITE("ch04") {
     rl::Rng rng(2);
     std::vector<int> counts(6, 0);
     const int draws = 100000;
-    for (int t = 0; t < draws; ++t) ++counts[static_cast<std::size_t>(tree.find(rng.uniform() * tree.total()))];
+    for (int t = 0; t < draws; ++t) ++counts[tree.find(rng.uniform() * tree.total())];
     for (std::size_t i = 0; i < 6; ++i) {
       const double expected = draws * p[i] / 10.0;
       CAPTURE(i);

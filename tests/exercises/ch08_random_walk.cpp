@@ -91,7 +91,7 @@ TEST_SUITE("ch08") {
       for (int k = 0; k < 6; ++k) {
         double row = 0;
         for (int j = 0; j < 6; ++j) {
-          const double x = p[static_cast<std::size_t>(k * 6 + j)];
+          const double x = p[k * 6 + j];
           row += x;
           if (std::abs(j - k) > 1) CHECK_MESSAGE(x == 0.0, "the walk moves at most one bin per step");
         }

@@ -186,6 +186,14 @@ rl_smoke(tasks_short_actions RC 2 ONE_LINE STDERR_REGEX "short_actions.csv:1: 2 
 rl_smoke(tasks_missing_actions RC 2 ONE_LINE STDERR_REGEX "cannot open" COMMAND ${tasks} rollout Hopper --actions /nonexistent.csv)
 rl_smoke(tasks_no_subcommand RC 2 ONE_LINE COMMAND ${tasks})
 
+# --help shows the named preset's values as the defaults, wherever the preset is named, and a flag
+# given beside --help does not change them.
+rl_smoke(ch07_td3_preset_help RC 0 STDOUT_REGEX "--batch-size INT:[^\n]*=100 "
+         COMMAND $<TARGET_FILE:ch07_td3> --help --preset td3-2018 --batch-size 7)
+file(WRITE ${scratch}/td3_2018_preset.toml "preset = \"td3-2018\"\n")
+rl_smoke(ch07_td3_preset_help_from_config RC 0 STDOUT_REGEX "--hidden INT:[^\n]*=\\[400,300\\]"
+         COMMAND $<TARGET_FILE:ch07_td3> --config ${scratch}/td3_2018_preset.toml --help)
+
 # Chapters 06 and 07: short runs on small networks, reproduction, bad input, and resume after a
 # crash in the middle of a checkpoint and after SIGKILL at arbitrary moments.
 set(short --total-timesteps 1500 --random-steps 300 --learning-starts 300 --eval-freq 500 --eval-episodes 2

@@ -33,7 +33,7 @@ std::unique_ptr<rl::MujocoTask> reset_task(const std::string& name, rl::TaskOpti
 }
 
 rl::StepResult zero_step(rl::MujocoTask& task) {
-  const std::vector<double> zero(static_cast<std::size_t>(task.act_dim()), 0.0);
+  const std::vector<double> zero(task.act_dim(), 0.0);
   return task.step(std::span<const double>(zero));
 }
 
@@ -41,7 +41,7 @@ rl::StepResult zero_step(rl::MujocoTask& task) {
 rl::StepResult step_from(const std::string& name, std::vector<double> qpos, std::vector<double> qvel = {}) {
   auto task = reset_task(name);
   const mjModel* m = task->model();
-  if (qvel.empty()) qvel.assign(static_cast<std::size_t>(m->nv), 0.0);
+  if (qvel.empty()) qvel.assign(m->nv, 0.0);
   task->set_qpos_qvel(qpos, qvel);
   return zero_step(*task);
 }
@@ -389,7 +389,7 @@ TEST_SUITE("tasks") {
     for (const auto& name : rl::task_names()) {
       CAPTURE(name);
       auto run = [&](rl::MujocoTask& task, rl::Rng& actions, int steps) {
-        std::vector<double> a(static_cast<std::size_t>(task.act_dim()));
+        std::vector<double> a(task.act_dim());
         std::vector<double> rewards;
         for (int t = 0; t < steps && !task.done(); ++t) {
           for (auto& x : a) x = 0.3 * actions.uniform(-1, 1);

@@ -299,7 +299,7 @@ std::vector<Panel> make_panels(const Settings& s) {
   auto add = [&](std::unique_ptr<rl::nn::SavedNetwork> actor, std::string label) {
     Panel p;
     p.task = rl::make_task(s.task, options);
-    p.action.resize(static_cast<std::size_t>(p.task->act_dim()));
+    p.action.resize(p.task->act_dim());
     for (int i = 0; i < p.task->act_dim(); ++i)
       if (p.task->act_low()[i] != -p.task->act_high()[i])
         throw UsageError(s.task + ": play needs symmetric action bounds, as the training loop does");

@@ -51,7 +51,7 @@ nlohmann::ordered_json info_json(const rl::MujocoTask& task) {
 
 // One row per step, one comma-separated number per action dimension, no header.
 std::vector<std::vector<double>> read_actions(const std::string& path, int act_dim) {
-  return rl::read_number_rows(path, static_cast<std::size_t>(act_dim), "actions", "one per action dimension");
+  return rl::read_number_rows(path, act_dim, "actions", "one per action dimension");
 }
 
 void rollout(rl::MujocoTask& task, const std::vector<std::vector<double>>& actions, std::uint64_t seed) {
@@ -74,7 +74,7 @@ void rollout(rl::MujocoTask& task, const std::vector<std::vector<double>>& actio
 void random_policy(rl::MujocoTask& task, int episodes, std::uint64_t seed) {
   rl::Rng reset_rng = rl::Rng::stream(seed, "tasks/random/reset");
   rl::Rng action_rng = rl::Rng::stream(seed, "tasks/random/actions");
-  std::vector<double> returns, lengths, action(static_cast<std::size_t>(task.act_dim()));
+  std::vector<double> returns, lengths, action(task.act_dim());
   int unstable = 0;
   for (int e = 0; e < episodes; ++e) {
     task.reset(reset_rng);
@@ -113,7 +113,7 @@ void speed(rl::MujocoTask& task, double seconds) {
   using Clock = std::chrono::steady_clock;
   rl::Rng rng = rl::Rng::stream(1, "tasks/speed");
   const int n = 2000;  // steps per round
-  std::vector<std::vector<double>> actions(n, std::vector<double>(static_cast<std::size_t>(task.act_dim())));
+  std::vector<std::vector<double>> actions(n, std::vector<double>(task.act_dim()));
   for (auto& a : actions)
     for (std::size_t i = 0; i < a.size(); ++i) a[i] = 0.3 * rng.uniform(task.act_low()[i], task.act_high()[i]);
   // The episode ends of the task loop, so that the raw loop resets at the same steps and
