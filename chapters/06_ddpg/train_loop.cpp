@@ -1,5 +1,5 @@
-// The off-policy training loop (see train_loop.hpp): acting, storing, learning, evaluating,
-// checkpointing and resuming.
+// The off-policy training loop (train_loop.hpp). train() comes first: the pseudocode, one call per
+// step. Then the steps, Loop's methods (loop.hpp), in the pseudocode's order; the settings last.
 #include "06_ddpg/train_loop.hpp"
 
 #include <algorithm>
@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "06_ddpg/loop.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_folder.hpp"
@@ -25,6 +26,42 @@
 namespace ch06 {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// The loop: train_loop.hpp's pseudocode, one call per step, each tagged with the step's name.
+void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
+           const std::string& algo, const LoopHooks& hooks) {
+  check_loop_config(cfg);
+  Loop loop(cfg, agent, folder, run, hooks);
+  if (!loop.resume()) {
+    loop.evaluate();  // step 0: the untrained actor, as the TD3 curves start
+    loop.start_episode();
+  }
+  rl::Progress progress(algo + " " + cfg.task, static_cast<std::uint64_t>(cfg.total_timesteps), !run.quiet);
+  const rl::StopSignals stop;  // SIGTERM, SIGINT: checkpoint and exit 5
+  while (loop.budget_left()) {
+    loop.act();                                                                            // (act)
+    const rl::StepResult r = loop.step();                                                  // (step)
+    loop.store(r);                                                                         // (store)
+    if (loop.learning_due()) loop.learn(1);                                                 // (learn)
+    if (r.terminated || r.truncated) loop.end_episode(r);  // with train_schedule = episode, its updates
+    if (loop.evaluation_due() && cfg.check_finite && loop.diverged().empty()) loop.check_actors();  // (evaluate)
+    if (loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // a diverged actor is not evaluated
+    progress.update(static_cast<std::uint64_t>(loop.state().step), loop.state().last_online_mean);
+    if (!loop.diverged().empty()) break;  // the checkpoints before it are kept; none is written after it
+    if (loop.keep_due()) loop.keep_actors();                                               // (keep)
+    if (loop.checkpoint_due()) loop.write_checkpoint();                                    // (checkpoint)
+    if (stop.requested() && loop.budget_left()) {
+      loop.write_checkpoint();
+      progress.finish();
+      throw rl::Stopped(fmt::format("{} at step {}; checkpoint written; continue with --out {} --resume", stop.name(),
+                                    loop.state().step, folder.path().string()));
+    }
+  }
+  if (!loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // the final actors, if not just evaluated
+  progress.finish();
+  loop.finish(algo);
+  if (!loop.diverged().empty()) throw rl::Diverged(loop.diverged());
+}
 
 namespace {
 // Adds the seconds from its construction to its destruction to `total`: one scope's share of the run.
@@ -40,76 +77,6 @@ class AddElapsed {
   Clock::time_point start_;
 };
 }  // namespace
-
-void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
-  cli.setting("--task", cfg.task, "one of the six MuJoCo tasks")->check(rl::one_of(rl::task_names()));
-  cli.setting("--total-timesteps", cfg.total_timesteps,
-              "environment steps (evaluation steps not counted, unless --eval-in-budget)")
-      ->check(rl::in_range(1, 1e9));
-  cli.setting("--random-steps", cfg.random_steps, "uniform random actions for the first steps")->check(rl::at_least(0));
-  cli.setting("--learning-starts", cfg.learning_starts, "environment steps before the first gradient step")
-      ->check(rl::at_least(0));
-  cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity (first in, first out)")
-      ->check(rl::in_range(1, 1e8));
-  cli.setting("--batch-size", cfg.batch_size, "transitions per gradient step")->check(rl::in_range(1, 65536));
-  cli.choice("--exploration", cfg.exploration, {{"gaussian", Exploration::kGaussian}, {"ou", Exploration::kOu}},
-             "exploration noise: gaussian, N(0, exploration_noise^2); or ou, Ornstein-Uhlenbeck");
-  cli.setting("--exploration-noise", cfg.exploration_noise, "sigma of the exploration noise ([-1, 1] units)")
-      ->check(rl::in_range(0, 10));
-  cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion (original DDPG)")
-      ->check(rl::in_range(0, 1));
-  cli.setting("--ou-sigma", cfg.ou_sigma, "Ornstein-Uhlenbeck noise scale (original DDPG)")->check(rl::in_range(0, 10));
-  cli.choice("--train-schedule", cfg.train_schedule,
-             {{"step", TrainSchedule::kStep}, {"episode", TrainSchedule::kEpisode}},
-             "step: one update per environment step; episode: as many updates as the episode had steps, at its end");
-  cli.flag_setting("--timeout-terminal", cfg.timeout_terminal,
-                   "store time-limit ends as terminal (errata 9); the default bootstraps through them");
-  cli.flag_setting("--contact-forces", cfg.contact_forces,
-                   "Ant: compute cfrc_ext with mj_rnePostConstraint, as v2 on MuJoCo 1.50 did (chapter 05)");
-  cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
-  cli.setting("--eval-episodes", cfg.eval_episodes,
-              "deterministic episodes per actor per evaluation (the swap test's sample)")
-      ->check(rl::in_range(1, 10000));
-  cli.setting("--report-episodes", cfg.report_episodes,
-              "episodes per actor per evaluation for the reported curve, of which the first --eval-episodes are "
-              "the swap test's (0: --eval-episodes)")
-      ->check(rl::in_range(0, 10000));
-  cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor (Appendix C)");
-  cli.flag_setting("--eval-in-budget", cfg.eval_in_budget,
-                   "count evaluation steps towards --total-timesteps (errata 9); the default does not");
-  cli.flag_setting("--store-eval", cfg.store_eval,
-                   "store evaluation transitions in the replay buffer (errata 9); the default does not");
-  cli.flag_setting("--paired-evaluation", cfg.paired_evaluation,
-                   "evaluate both actors from the same start states (default: independent streams)");
-  cli.setting("--eval-threads", cfg.eval_threads,
-              "threads stepping the evaluation copies (results do not depend on it)")
-      ->check(rl::in_range(1, 256));
-  cli.setting("--checkpoint-freq", cfg.checkpoint_freq, "environment steps between checkpoints")
-      ->check(rl::at_least(1));
-  cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
-      ->check(rl::at_least(1));
-  cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
-  cli.setting("--save-actors-at", cfg.save_actors_at,
-              "environment steps at which to keep both actors, in actors/step_<N>/ (actor.bin, actor_target.bin)")
-      ->check(rl::in_range(1, 1e9));
-  cli.flag_setting("--keep-best", cfg.keep_best,
-                   "keep the target actor of the best evaluation so far (by its mean), in best/actor_target.bin, with "
-                   "best/evaluation.json (step, means); needs --eval-target");
-  cli.flag_setting(
-      "--check-finite", cfg.check_finite,
-      "end the run as diverged (exit 4) at a NaN or infinity in an observation, a critic loss or an actor");
-}
-
-void check_loop_config(const LoopConfig& cfg) {
-  if (cfg.report_episodes != 0 && cfg.report_episodes < cfg.eval_episodes)
-    throw rl::UsageError(fmt::format("--report-episodes {} is below --eval-episodes {}; allowed: 0 or >= {}",
-                                     cfg.report_episodes, cfg.eval_episodes, cfg.eval_episodes));
-  if (cfg.keep_best && !cfg.eval_target)
-    throw rl::UsageError("--keep-best keeps the best evaluated target actor; allowed only with --eval-target");
-  if (cfg.buffer_size < cfg.batch_size)
-    throw rl::UsageError(fmt::format("--buffer-size {} is smaller than --batch-size {}; allowed: >= batch size",
-                                     cfg.buffer_size, cfg.batch_size));
-}
 
 namespace {
 
@@ -167,50 +134,6 @@ std::string not_finite_parameter(rl::nn::Mlp& net, const std::string& name) {
   return "";
 }
 
-}  // namespace
-
-namespace {
-
-// The loop's own counters and running values, all of them in the checkpoint ("loop.*").
-struct LoopState {
-  std::int64_t step = 0, episode = 0, episode_length = 0, checkpoints = 0, resumes = 0, eval_steps = 0;
-  double episode_return = 0, seconds = 0, last_online_mean = 0, last_target_mean = 0, best_online_mean = -1e300;
-  double last_actor_loss = 0;            // the latest actor step's loss (it holds between TD3's delayed steps)
-  bool collecting_with_target = false;   // which actor plays the training episode in progress
-  std::vector<double> ou;                // the Ornstein-Uhlenbeck noise, one entry per action dimension
-
-  void checkpoint(rl::CheckpointState& state) {
-    state.i64("loop.step", step);
-    state.i64("loop.episode", episode);
-    state.i64("loop.episode_length", episode_length);
-    state.i64("loop.checkpoints", checkpoints);
-    state.i64("loop.resumes", resumes);
-    state.i64("loop.eval_steps", eval_steps);
-    state.f64("loop.episode_return", episode_return);
-    state.f64("loop.seconds", seconds);
-    state.f64("loop.last_online_mean", last_online_mean);
-    state.f64("loop.last_target_mean", last_target_mean);
-    state.f64("loop.best_online_mean", best_online_mean);
-    state.f64("loop.last_actor_loss", last_actor_loss);
-    state.boolean("loop.collecting_with_target", collecting_with_target);
-    state.f64s("loop.ou", ou);
-  }
-};
-
-// Independent streams (common/random/rng.hpp): every consumer has its own.
-struct Streams {
-  rl::Rng exploration, replay, env, evaluation;
-  explicit Streams(std::uint64_t seed)
-      : exploration(rl::Rng::stream(seed, "exploration")), replay(rl::Rng::stream(seed, "replay")),
-        env(rl::Rng::stream(seed, "env")), evaluation(rl::Rng::stream(seed, "evaluation")) {}
-  void checkpoint(rl::CheckpointState& state) {
-    state.rng("exploration", exploration);
-    state.rng("replay", replay);
-    state.rng("env", env);
-    state.rng("evaluation", evaluation);
-  }
-};
-
 std::vector<double> symmetric_bounds(const rl::MujocoTask& task) {
   std::vector<double> max_action;
   for (int i = 0; i < task.act_dim(); ++i) {
@@ -227,77 +150,7 @@ std::unique_ptr<rl::MujocoTask> make_loop_task(const LoopConfig& cfg) {
   return rl::make_task(cfg.task, options);
 }
 
-// One run of the loop: its task, buffer, streams, tables and state, and one method per step of the
-// pseudocode in train_loop.hpp. train() below is the loop itself.
-class Loop {
- public:
-  Loop(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
-       const LoopHooks& hooks);
-  Loop(const Loop&) = delete;
-  Loop& operator=(const Loop&) = delete;
-
-  const LoopState& state() const { return s_; }
-  const std::string& diverged() const { return diverged_; }
-  // The budget: environment steps of training, plus evaluation steps with --eval-in-budget.
-  bool budget_left() const { return s_.step + (cfg_.eval_in_budget ? s_.eval_steps : 0) < cfg_.total_timesteps; }
-  bool evaluation_due() const { return s_.step % cfg_.eval_freq == 0; }
-  bool checkpoint_due() const { return s_.step % cfg_.checkpoint_freq == 0 && budget_left(); }
-  // One gradient step per environment step once past learning_starts (train_schedule = step).
-  bool learning_due() const { return cfg_.train_schedule == TrainSchedule::kStep && s_.step > cfg_.learning_starts; }
-  bool keep_due() const {
-    return std::find(cfg_.save_actors_at.begin(), cfg_.save_actors_at.end(), s_.step) != cfg_.save_actors_at.end();
-  }
-
-  bool resume();
-  void start_episode();
-  void act();
-  rl::StepResult step();
-  void store(const rl::StepResult& r);
-  void learn(std::int64_t iterations);
-  void end_episode(const rl::StepResult& r);
-  void check_actors();
-  void evaluate();
-  void write_checkpoint();
-  void keep_actors() const;
-  void finish(const std::string& algo);
-
- private:
-  void keep_best() const;
-  std::vector<rl::EpisodeResult> evaluate_actor(rl::nn::Mlp& actor, rl::Rng& rng);
-  void save_outputs(const fs::path& dir) const;
-  double elapsed() const { return s_.seconds + std::chrono::duration<double>(Clock::now() - start_).count(); }
-
-  const LoopConfig& cfg_;
-  Agent& agent_;
-  const rl::RunFolder& folder_;
-  const rl::RunOptions& run_;
-  const LoopHooks& hooks_;
-  std::unique_ptr<rl::MujocoTask> task_;
-  const int obs_dim_, act_dim_;
-  const std::vector<double> max_action_;
-  rl::BatchEvaluator evaluator_;
-  Streams rng_;
-  rl::ReplayBuffer buffer_;
-  rl::Batch batch_;
-  rl::CsvTable episodes_{{"step", "episode", "actor", "return", "length", "terminated"}};
-  rl::CsvTable evaluations_{{"step", "actor", "episode", "return", "length"}};
-  rl::CsvTable losses_{{"step", "critic_loss", "actor_loss", "q_mean", "gradient_step"}};
-  LoopState s_;
-  rl::CheckpointState checkpoint_;
-  const rl::CheckpointFolder checkpoints_;  // the newest two, each with its manifest
-  const Clock::time_point start_ = Clock::now();
-  // Time inside the updates and inside the evaluations in this process, for the loop's overhead
-  // (summary.json; not checkpointed: wall times are the one thing a resume does not reproduce).
-  double update_seconds_ = 0, eval_seconds_ = 0;
-  // The step in progress: its observation (as the buffer and the networks take it), action, next observation.
-  rl::nn::Matrix obs_column_;
-  std::vector<float> obs_f_, action_, next_obs_f_;
-  std::vector<double> env_action_;
-  std::vector<float> sink_obs_, sink_next_, sink_action_;
-  rl::TransitionSink sink_;  // evaluation steps: counted, and stored with --store-eval
-  std::string diverged_;     // why the run diverged, or empty
-  const std::int64_t poison_at_ = poison_observation_at();
-};
+}  // namespace
 
 Loop::Loop(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
            const LoopHooks& hooks)
@@ -306,10 +159,8 @@ Loop::Loop(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, con
       evaluator_(*task_, std::max(cfg.eval_episodes, cfg.report_episodes), cfg.eval_threads), rng_(run.seed),
       buffer_(obs_dim_, act_dim_, replay_capacity(cfg, task_->max_episode_steps())),
       checkpoints_(folder.file("checkpoints")), obs_column_(obs_dim_, 1),
-      obs_f_(obs_dim_), action_(act_dim_),
-      next_obs_f_(obs_dim_), env_action_(act_dim_),
-      sink_obs_(obs_dim_), sink_next_(obs_dim_),
-      sink_action_(act_dim_) {
+      obs_f_(obs_dim_), action_(act_dim_), next_obs_f_(obs_dim_), env_action_(act_dim_), sink_obs_(obs_dim_),
+      sink_next_(obs_dim_), sink_action_(act_dim_), poison_at_(poison_observation_at()) {
   if (agent.actor().in() != obs_dim_ || agent.actor().out() != act_dim_)
     throw std::logic_error("train: the agent's networks do not fit the task");
   s_.ou.assign(act_dim_, 0.0);
@@ -582,41 +433,74 @@ void Loop::finish(const std::string& algo) {
   if (diverged_.empty()) fs::remove_all(folder_.file("checkpoints"));
 }
 
-}  // namespace
+void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
+  cli.setting("--task", cfg.task, "one of the six MuJoCo tasks")->check(rl::one_of(rl::task_names()));
+  cli.setting("--total-timesteps", cfg.total_timesteps,
+              "environment steps (evaluation steps not counted, unless --eval-in-budget)")
+      ->check(rl::in_range(1, 1e9));
+  cli.setting("--random-steps", cfg.random_steps, "uniform random actions for the first steps")->check(rl::at_least(0));
+  cli.setting("--learning-starts", cfg.learning_starts, "environment steps before the first gradient step")
+      ->check(rl::at_least(0));
+  cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity (first in, first out)")
+      ->check(rl::in_range(1, 1e8));
+  cli.setting("--batch-size", cfg.batch_size, "transitions per gradient step")->check(rl::in_range(1, 65536));
+  cli.choice("--exploration", cfg.exploration, {{"gaussian", Exploration::kGaussian}, {"ou", Exploration::kOu}},
+             "exploration noise: gaussian, N(0, exploration_noise^2); or ou, Ornstein-Uhlenbeck");
+  cli.setting("--exploration-noise", cfg.exploration_noise, "sigma of the exploration noise ([-1, 1] units)")
+      ->check(rl::in_range(0, 10));
+  cli.setting("--ou-theta", cfg.ou_theta, "Ornstein-Uhlenbeck mean reversion (original DDPG)")
+      ->check(rl::in_range(0, 1));
+  cli.setting("--ou-sigma", cfg.ou_sigma, "Ornstein-Uhlenbeck noise scale (original DDPG)")->check(rl::in_range(0, 10));
+  cli.choice("--train-schedule", cfg.train_schedule,
+             {{"step", TrainSchedule::kStep}, {"episode", TrainSchedule::kEpisode}},
+             "step: one update per environment step; episode: as many updates as the episode had steps, at its end");
+  cli.flag_setting("--timeout-terminal", cfg.timeout_terminal,
+                   "store time-limit ends as terminal (errata 9); the default bootstraps through them");
+  cli.flag_setting("--contact-forces", cfg.contact_forces,
+                   "Ant: compute cfrc_ext with mj_rnePostConstraint, as v2 on MuJoCo 1.50 did (chapter 05)");
+  cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
+  cli.setting("--eval-episodes", cfg.eval_episodes,
+              "deterministic episodes per actor per evaluation (the swap test's sample)")
+      ->check(rl::in_range(1, 10000));
+  cli.setting("--report-episodes", cfg.report_episodes,
+              "episodes per actor per evaluation for the reported curve, of which the first --eval-episodes are "
+              "the swap test's (0: --eval-episodes)")
+      ->check(rl::in_range(0, 10000));
+  cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor (Appendix C)");
+  cli.flag_setting("--eval-in-budget", cfg.eval_in_budget,
+                   "count evaluation steps towards --total-timesteps (errata 9); the default does not");
+  cli.flag_setting("--store-eval", cfg.store_eval,
+                   "store evaluation transitions in the replay buffer (errata 9); the default does not");
+  cli.flag_setting("--paired-evaluation", cfg.paired_evaluation,
+                   "evaluate both actors from the same start states (default: independent streams)");
+  cli.setting("--eval-threads", cfg.eval_threads,
+              "threads stepping the evaluation copies (results do not depend on it)")
+      ->check(rl::in_range(1, 256));
+  cli.setting("--checkpoint-freq", cfg.checkpoint_freq, "environment steps between checkpoints")
+      ->check(rl::at_least(1));
+  cli.setting("--log-losses-every", cfg.log_losses_every, "gradient steps between rows of losses.csv")
+      ->check(rl::at_least(1));
+  cli.setting("--backend", cfg.backend, rl::nn::kBackendHelp)->check(rl::nn::backend_check());
+  cli.setting("--save-actors-at", cfg.save_actors_at,
+              "environment steps at which to keep both actors, in actors/step_<N>/ (actor.bin, actor_target.bin)")
+      ->check(rl::in_range(1, 1e9));
+  cli.flag_setting("--keep-best", cfg.keep_best,
+                   "keep the target actor of the best evaluation so far (by its mean), in best/actor_target.bin, with "
+                   "best/evaluation.json (step, means); needs --eval-target");
+  cli.flag_setting(
+      "--check-finite", cfg.check_finite,
+      "end the run as diverged (exit 4) at a NaN or infinity in an observation, a critic loss or an actor");
+}
 
-void train(const LoopConfig& cfg, Agent& agent, const rl::RunFolder& folder, const rl::RunOptions& run,
-           const std::string& algo, const LoopHooks& hooks) {
-  check_loop_config(cfg);
-  Loop loop(cfg, agent, folder, run, hooks);
-  if (!loop.resume()) {
-    loop.evaluate();  // step 0: the untrained actor, as the TD3 curves start
-    loop.start_episode();
-  }
-  rl::Progress progress(algo + " " + cfg.task, static_cast<std::uint64_t>(cfg.total_timesteps), !run.quiet);
-  const rl::StopSignals stop;  // SIGTERM, SIGINT: checkpoint and exit 5
-  while (loop.budget_left()) {
-    loop.act();                                                                            // (act)
-    const rl::StepResult r = loop.step();                                                  // (step)
-    loop.store(r);                                                                         // (store)
-    if (loop.learning_due()) loop.learn(1);                                                 // (learn)
-    if (r.terminated || r.truncated) loop.end_episode(r);  // with train_schedule = episode, its updates
-    if (loop.evaluation_due() && cfg.check_finite && loop.diverged().empty()) loop.check_actors();  // (evaluate)
-    if (loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // a diverged actor is not evaluated
-    progress.update(static_cast<std::uint64_t>(loop.state().step), loop.state().last_online_mean);
-    if (!loop.diverged().empty()) break;  // the checkpoints before it are kept; none is written after it
-    if (loop.keep_due()) loop.keep_actors();                                               // (keep)
-    if (loop.checkpoint_due()) loop.write_checkpoint();                                    // (checkpoint)
-    if (stop.requested() && loop.budget_left()) {
-      loop.write_checkpoint();
-      progress.finish();
-      throw rl::Stopped(fmt::format("{} at step {}; checkpoint written; continue with --out {} --resume", stop.name(),
-                                    loop.state().step, folder.path().string()));
-    }
-  }
-  if (!loop.evaluation_due() && loop.diverged().empty()) loop.evaluate();  // the final actors, if not just evaluated
-  progress.finish();
-  loop.finish(algo);
-  if (!loop.diverged().empty()) throw rl::Diverged(loop.diverged());
+void check_loop_config(const LoopConfig& cfg) {
+  if (cfg.report_episodes != 0 && cfg.report_episodes < cfg.eval_episodes)
+    throw rl::UsageError(fmt::format("--report-episodes {} is below --eval-episodes {}; allowed: 0 or >= {}",
+                                     cfg.report_episodes, cfg.eval_episodes, cfg.eval_episodes));
+  if (cfg.keep_best && !cfg.eval_target)
+    throw rl::UsageError("--keep-best keeps the best evaluated target actor; allowed only with --eval-target");
+  if (cfg.buffer_size < cfg.batch_size)
+    throw rl::UsageError(fmt::format("--buffer-size {} is smaller than --batch-size {}; allowed: >= batch size",
+                                     cfg.buffer_size, cfg.batch_size));
 }
 
 }  // namespace ch06
