@@ -459,12 +459,10 @@ void add_loop_settings(rl::Cli& cli, LoopConfig& cfg) {
   cli.flag_setting("--contact-forces", cfg.contact_forces,
                    "Ant: compute cfrc_ext with mj_rnePostConstraint, as v2 on MuJoCo 1.50 did (chapter 05)");
   cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
-  cli.setting("--eval-episodes", cfg.eval_episodes,
-              "deterministic episodes per actor per evaluation (the swap test's sample)")
+  cli.setting("--eval-episodes", cfg.eval_episodes, "deterministic episodes per actor per evaluation")
       ->check(rl::in_range(1, 10000));
   cli.setting("--report-episodes", cfg.report_episodes,
-              "episodes per actor per evaluation for the reported curve, of which the first --eval-episodes are "
-              "the swap test's (0: --eval-episodes)")
+              "episodes per actor per evaluation for the reported curve, at least --eval-episodes (0: --eval-episodes)")
       ->check(rl::in_range(0, 10000));
   cli.flag_setting("--eval-target", cfg.eval_target, "also evaluate the target actor (Appendix C)");
   cli.flag_setting("--eval-in-budget", cfg.eval_in_budget,

@@ -39,7 +39,8 @@ struct ConservativeConfig {
   bool escape_on_tie = true;
 };
 
-// Registers the settings above on the command line (flag names from docs/interfaces.md).
+// Registers the settings above on the command line (flag names from docs/interfaces.md), after
+// ch06::add_loop_settings: it also says in --help which loop settings the test takes its samples from.
 void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons);
 
 // After parsing: copies --range into the criterion, then refuses, one UsageError each, the settings
