@@ -14,12 +14,13 @@
 
 namespace {
 
+// The program's settings. Each one's doc is its --help text, where main() registers it.
 struct Config {
   rl::TabularTaskOptions task;  // --task, --slippery, --mdp-file
-  double gamma = 0.99;          // discount factor, in (0, 1)
-  double epsilon = 1e-8;        // Algorithm 1's stopping criterion: stop when ||v_k - v_{k-1}|| <= epsilon
-  int max_iterations = 100000;  // give up after this many backups
-  std::string init = "zero";    // v_0: "zero", or "random" (uniform between r_min/(1-gamma) and r_max/(1-gamma))
+  double gamma = 0.99;
+  double epsilon = 1e-8;
+  int max_iterations = 100000;
+  std::string init = "zero";
 };
 
 }  // namespace
@@ -31,10 +32,13 @@ int main(int argc, char** argv) {
     rl::Cli cli(program, "Value Iteration (the paper's Algorithm 1) on a tabular MDP");
     cfg.task.add_to(cli);
     cli.setting("--gamma", cfg.gamma, "discount factor")->check(rl::in_range(0, 1, rl::kOpen));
-    cli.setting("--epsilon", cfg.epsilon, "stop when ||v_k - v_{k-1}||_inf <= epsilon")
+    cli.setting("--epsilon", cfg.epsilon,
+                "Algorithm 1's stopping criterion: stop when ||v_k - v_{k-1}||_inf <= epsilon")
         ->check(rl::in_range(1e-14, 1e6));
     cli.setting("--max-iterations", cfg.max_iterations, "at most this many backups")->check(rl::at_least(1));
-    cli.setting("--init", cfg.init, "initial values v_0")->check(rl::one_of({"zero", "random"}));
+    cli.setting("--init", cfg.init,
+                "initial values v_0: zero, or random (uniform between r_min/(1-gamma) and r_max/(1-gamma))")
+        ->check(rl::one_of({"zero", "random"}));
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
 

@@ -15,17 +15,18 @@
 
 namespace {
 
+// The program's settings. Each one's doc is its --help text, where main() registers it.
 struct Config {
-  rl::TabularTaskOptions task;     // --task, --slippery, --mdp-file
-  double gamma = 0.99;             // discount factor, in (0, 1)
-  std::string evaluation = "exact";  // policy evaluation: "exact" (linear solve) or "iterative" (sweeps)
-  double tolerance = 1e-10;        // iterative evaluation stops when a sweep changes no value by more
-  int max_iterations = 1000;       // at most this many policy evaluations
-  double epsilon = 1e-8;           // Value Iteration's stopping criterion, for the comparison
-  std::vector<double> sweep_gammas = {0.5, 0.7, 0.8, 0.9, 0.95, 0.98, 0.99, 0.995, 0.999};  // gamma sweep
-  std::vector<double> api_epsilons = {0.001, 0.003, 0.01, 0.03};  // API evaluation error sizes
-  int api_iterations = 100;        // API iterations per epsilon
-  std::string api_noise = "signs"; // API error: "uniform" in [-eps, eps], or "signs" (+-eps)
+  rl::TabularTaskOptions task;  // --task, --slippery, --mdp-file
+  double gamma = 0.99;
+  std::string evaluation = "exact";
+  double tolerance = 1e-10;
+  int max_iterations = 1000;
+  double epsilon = 1e-8;
+  std::vector<double> sweep_gammas = {0.5, 0.7, 0.8, 0.9, 0.95, 0.98, 0.99, 0.995, 0.999};
+  std::vector<double> api_epsilons = {0.001, 0.003, 0.01, 0.03};
+  int api_iterations = 100;
+  std::string api_noise = "signs";
 };
 
 double sup_norm(const ch02::Vector& v) { return v.lpNorm<Eigen::Infinity>(); }
@@ -39,7 +40,8 @@ int main(int argc, char** argv) {
     rl::Cli cli(program, "Policy Iteration (the paper's Algorithm 3) and Approximate Policy Iteration");
     cfg.task.add_to(cli);
     cli.setting("--gamma", cfg.gamma, "discount factor")->check(rl::in_range(0, 1, rl::kOpen));
-    cli.setting("--evaluation", cfg.evaluation, "policy evaluation method")->check(rl::one_of({"exact", "iterative"}));
+    cli.setting("--evaluation", cfg.evaluation, "policy evaluation: exact (a linear solve) or iterative (sweeps)")
+        ->check(rl::one_of({"exact", "iterative"}));
     cli.setting("--tolerance", cfg.tolerance, "iterative evaluation: stop when a sweep changes no value by more")
         ->check(rl::in_range(1e-14, 1));
     cli.setting("--max-iterations", cfg.max_iterations, "at most this many policy evaluations")->check(rl::at_least(1));
@@ -51,7 +53,8 @@ int main(int argc, char** argv) {
         ->check(rl::at_least(0));
     cli.setting("--api-iterations", cfg.api_iterations, "Approximate Policy Iteration: iterations per epsilon")
         ->check(rl::at_least(1));
-    cli.setting("--api-noise", cfg.api_noise, "Approximate Policy Iteration: how the error is drawn")
+    cli.setting("--api-noise", cfg.api_noise,
+                "Approximate Policy Iteration's error: uniform in [-eps, eps], or signs (+-eps with random signs)")
         ->check(rl::one_of({"uniform", "signs"}));
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);

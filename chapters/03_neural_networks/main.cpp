@@ -21,18 +21,19 @@ namespace {
 
 using rl::nn::Matrix;
 
+// The program's settings. Each one's doc is its --help text, where main() registers it.
 struct Config {
-  std::string problem = "both";      // "1d", "2d" or "both"
-  std::string backend = rl::nn::kDefaultBackend;  // the network layer's matrix library
-  int hidden = 64;                   // units in each of the two hidden layers
-  std::string activation = "relu";   // hidden activation: "relu" or "tanh"
-  std::string loss = "mse";          // "mse" or "huber"
-  int steps = 4000;                  // Adam steps per problem
-  int batch_size = 64;               // samples per step
-  double learning_rate = 1e-3;       // Adam's lr
-  int eval_freq = 100;              // steps between rows of training.csv
-  int train_points = 256;            // training samples per problem
-  double noise = 0.1;                // std of the noise added to the 1-d targets
+  std::string problem = "both";
+  std::string backend = rl::nn::kDefaultBackend;
+  int hidden = 64;
+  std::string activation = "relu";
+  std::string loss = "mse";
+  int steps = 4000;
+  int batch_size = 64;
+  double learning_rate = 1e-3;
+  int eval_freq = 100;
+  int train_points = 256;
+  double noise = 0.1;
 };
 
 // The two target functions. 1-d: a wiggle on a parabola; 2-d: a product of waves.

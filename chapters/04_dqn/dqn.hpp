@@ -25,13 +25,15 @@ void td_target(const Matrix& rewards, const Matrix& terminated, const Matrix& tr
 // Eq. (4.2), a linear schedule: start at t = 0, end at t >= duration, linear between. Exercise 4.2.
 double linear_schedule(double start, double end, std::int64_t duration, std::int64_t t);
 
+// DQN's settings. Each one's doc is its --help text, where chapters/04_dqn/main.cpp registers it;
+// hidden1 and hidden2 have no flag.
 struct DqnConfig {
-  int hidden1 = 120, hidden2 = 84;       // the Q-network's two hidden layers (CleanRL's)
-  double learning_rate = 2.5e-4;         // Adam's lr
-  double gamma = 0.99;                   // discount
-  int target_network_frequency = 500;    // gradient steps between hard copies Q_target <- Q
-  bool double_dqn = false;               // Double DQN targets
-  std::string loss = "huber";            // "huber" (delta 1) or "mse"
+  int hidden1 = 120, hidden2 = 84;  // the Q-network's two hidden layers (CleanRL's)
+  double learning_rate = 2.5e-4;
+  double gamma = 0.99;
+  int target_network_frequency = 500;
+  bool double_dqn = false;
+  std::string loss = "huber";
 };
 
 // The online network Q, its target Q_target, and Adam; one gradient step at a time.

@@ -17,26 +17,27 @@ namespace {
 
 using ch04::Matrix;
 
+// The program's settings. Each one's doc is its --help text, where main() registers it.
 struct Config {
-  std::string task = "CartPole";     // the only task of this chapter
-  std::string backend = rl::nn::kDefaultBackend;  // the network layer's matrix library
-  std::int64_t total_timesteps = 100000;  // environment steps
-  std::int64_t buffer_size = 50000;  // replay capacity
-  int batch_size = 64;               // transitions per gradient step
-  std::int64_t learning_starts = 1000;  // environment steps before the first gradient step
-  int train_frequency = 2;           // environment steps between gradient steps
-  double start_e = 1.0;              // epsilon at step 0
-  double end_e = 0.02;               // epsilon after the exploration fraction
-  double exploration_fraction = 0.1; // fraction of total_timesteps over which epsilon decays linearly
-  ch04::DqnConfig dqn;               // learning rate, gamma, target network frequency, Double DQN, loss
-  bool timeout_terminal = false;     // treat a time-limit end as terminal (errata 9; the default bootstraps)
-  bool prioritized = false;          // proportional prioritized replay
-  double alpha = 0.6;                // priority exponent
-  double beta = 0.4;                 // importance-sampling exponent at the start (annealed to 1)
-  double priority_epsilon = 1e-6;    // added to |TD error| so no priority is 0
-  std::int64_t eval_freq = 2500;     // environment steps between evaluations
-  int eval_episodes = 100;           // deterministic (greedy) episodes per evaluation
-  int log_losses_every = 1000;       // gradient steps between rows of losses.csv
+  std::string task = "CartPole";
+  std::string backend = rl::nn::kDefaultBackend;
+  std::int64_t total_timesteps = 100000;
+  std::int64_t buffer_size = 50000;
+  int batch_size = 64;
+  std::int64_t learning_starts = 1000;
+  int train_frequency = 2;
+  double start_e = 1.0;
+  double end_e = 0.02;
+  double exploration_fraction = 0.1;
+  ch04::DqnConfig dqn;  // --learning-rate, --gamma, --target-network-frequency, --double-dqn, --loss
+  bool timeout_terminal = false;
+  bool prioritized = false;
+  double alpha = 0.6;
+  double beta = 0.4;
+  double priority_epsilon = 1e-6;
+  std::int64_t eval_freq = 2500;
+  int eval_episodes = 100;
+  int log_losses_every = 1000;
 };
 
 constexpr double kSolved = 475.0;  // CartPole-v1's reward threshold
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
     cfg.dqn.learning_rate = 1e-3;
     cfg.dqn.target_network_frequency = 250;
     rl::Cli cli(program, "DQN (the paper's Algorithm 2) on CartPole-v1, with optional prioritized replay");
-    cli.setting("--task", cfg.task, "task")->check(rl::one_of({"CartPole"}));
+    cli.setting("--task", cfg.task, "task (the only one of this chapter)")->check(rl::one_of({"CartPole"}));
     cli.setting("--total-timesteps", cfg.total_timesteps, "environment steps")->check(rl::in_range(1, 1e9));
     cli.setting("--buffer-size", cfg.buffer_size, "replay buffer capacity")->check(rl::in_range(1, 1e8));
     cli.setting("--batch-size", cfg.batch_size, "transitions per gradient step")->check(rl::in_range(1, 65536));
@@ -63,22 +64,24 @@ int main(int argc, char** argv) {
         ->check(rl::at_least(1));
     cli.setting("--start-e", cfg.start_e, "epsilon at the start")->check(rl::in_range(0, 1));
     cli.setting("--end-e", cfg.end_e, "epsilon at the end of the schedule")->check(rl::in_range(0, 1));
-    cli.setting("--exploration-fraction", cfg.exploration_fraction, "fraction of the run over which epsilon decays")
+    cli.setting("--exploration-fraction", cfg.exploration_fraction,
+                "fraction of --total-timesteps over which epsilon decays linearly")
         ->check(rl::in_range(0, 1));
     cli.setting("--learning-rate", cfg.dqn.learning_rate, "Adam's learning rate")
         ->check(rl::in_range(0, 1, rl::kOpenLow));
     cli.setting("--gamma", cfg.dqn.gamma, "discount factor")->check(rl::in_range(0, 1, rl::kOpenHigh));
     cli.setting("--target-network-frequency", cfg.dqn.target_network_frequency,
-                "gradient steps between copies Q_target <- Q")->check(rl::at_least(1));
+                "gradient steps between hard copies Q_target <- Q")->check(rl::at_least(1));
     cli.flag_setting("--double-dqn", cfg.dqn.double_dqn, "Double DQN targets");
-    cli.setting("--loss", cfg.dqn.loss, "TD loss")->check(rl::one_of({"huber", "mse"}));
+    cli.setting("--loss", cfg.dqn.loss, "TD loss: huber (delta 1) or mse")->check(rl::one_of({"huber", "mse"}));
     cli.flag_setting("--timeout-terminal", cfg.timeout_terminal,
-                     "store time-limit ends as terminal (no bootstrap); the default bootstraps through them");
+                     "store time-limit ends as terminal (errata 9); the default bootstraps through them");
     cli.flag_setting("--prioritized", cfg.prioritized, "proportional prioritized replay");
     cli.setting("--alpha", cfg.alpha, "prioritized replay: priority exponent")->check(rl::in_range(0, 1));
-    cli.setting("--beta", cfg.beta, "prioritized replay: initial importance exponent (annealed to 1)")
+    cli.setting("--beta", cfg.beta, "prioritized replay: initial importance-sampling exponent (annealed to 1)")
         ->check(rl::in_range(0, 1));
-    cli.setting("--priority-epsilon", cfg.priority_epsilon, "prioritized replay: added to |TD error|")
+    cli.setting("--priority-epsilon", cfg.priority_epsilon,
+                "prioritized replay: added to |TD error| so no priority is 0")
         ->check(rl::positive());
     cli.setting("--eval-freq", cfg.eval_freq, "environment steps between evaluations")->check(rl::at_least(1));
     cli.setting("--eval-episodes", cfg.eval_episodes, "greedy episodes per evaluation")->check(rl::in_range(1, 10000));

@@ -16,10 +16,11 @@
 
 namespace {
 
+// The program's settings. Each one's doc is its --help text, where main() registers it.
 struct Config {
-  std::string task = "all";       // one task, or all six
-  int episodes = 100;             // random-policy episodes per task
-  bool contact_forces = true;     // Ant: cfrc_ext from mj_rnePostConstraint (v2 on MuJoCo 1.50)
+  std::string task = "all";
+  int episodes = 100;
+  bool contact_forces = true;
 };
 
 }  // namespace
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
     rl::Cli cli(program, "The six MuJoCo tasks: sizes, random-policy baselines, reward terms, termination");
     std::vector<std::string> allowed = rl::task_names();
     allowed.insert(allowed.begin(), "all");
-    cli.setting("--task", cfg.task, "task, or all")->check(rl::one_of(allowed));
+    cli.setting("--task", cfg.task, "task, or all six")->check(rl::one_of(allowed));
     cli.setting("--episodes", cfg.episodes, "random-policy episodes per task")->check(rl::in_range(1, 100000));
     cli.flag_setting(
         "--contact-forces", cfg.contact_forces,

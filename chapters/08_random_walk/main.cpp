@@ -11,11 +11,12 @@
 
 namespace {
 
+// The program's settings. Each one's doc is its --help text, where main() registers it.
 struct Config {
-  int bins = 21;                                              // K + 1 value bins, v_min ... v_max
-  std::vector<double> improve_probs = {0.5, 0.6, 0.7, 0.8, 0.9};  // q: probability of a step up
-  std::int64_t steps = 1000000;                               // simulated steps per q (after burn-in)
-  std::int64_t burn_in = 10000;                               // steps discarded before counting
+  int bins = 21;
+  std::vector<double> improve_probs = {0.5, 0.6, 0.7, 0.8, 0.9};
+  std::int64_t steps = 1000000;
+  std::int64_t burn_in = 10000;
 };
 
 }  // namespace
@@ -25,11 +26,12 @@ int main(int argc, char** argv) {
   return rl::run_main(program, [&] {
     Config cfg;
     rl::Cli cli(program, "Proposition 1: the bounded random walk's stationary distribution, three ways");
-    cli.setting("--bins", cfg.bins, "number of value bins (K + 1)")->check(rl::in_range(2, 100000));
+    cli.setting("--bins", cfg.bins, "number of value bins (K + 1), from v_min to v_max")
+        ->check(rl::in_range(2, 100000));
     cli.setting("--improve-probs", cfg.improve_probs, "probabilities q of a step up (the swap test improving)")
         ->check(rl::in_range(0, 1));
-    cli.setting("--steps", cfg.steps, "simulated steps per q")->check(rl::in_range(1, 1e10));
-    cli.setting("--burn-in", cfg.burn_in, "simulated steps discarded first")->check(rl::in_range(0, 1e10));
+    cli.setting("--steps", cfg.steps, "simulated steps per q, after --burn-in")->check(rl::in_range(1, 1e10));
+    cli.setting("--burn-in", cfg.burn_in, "simulated steps discarded before counting")->check(rl::in_range(0, 1e10));
     rl::RunOptions& run = cli.run_options();
     cli.parse(argc, argv);
     const auto default_path = rl::default_run_path("random_walk", fmt::format("bins{}", cfg.bins), "default", run.seed);

@@ -9,7 +9,8 @@ namespace rl {
 
 void TabularTaskOptions::add_to(Cli& cli) {
   cli.setting("--task", task, "tabular MDP")->check(one_of(tabular_task_names()));
-  cli.flag_setting("--slippery", slippery, "FrozenLake: the ice is slippery (--no-slippery: deterministic moves)");
+  cli.flag_setting("--slippery", slippery,
+                   "FrozenLake: a move slips to a perpendicular direction w.p. 2/3 (--no-slippery: deterministic)");
   cli.setting("--mdp-file", mdp_file, "read the MDP from this file (.json or text) instead of --task")
       ->check(CLI::Validator(
           [](std::string& path) -> std::string {

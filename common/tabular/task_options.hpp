@@ -12,10 +12,11 @@
 
 namespace rl {
 
+// The task's settings. Each one's doc is its --help text, in add_to (task_options.cpp).
 struct TabularTaskOptions {
-  std::string task = "FrozenLake4x4";  // FrozenLake4x4, FrozenLake8x8 or Gridworld
-  bool slippery = true;                // FrozenLake: slip to a perpendicular direction w.p. 2/3
-  std::string mdp_file;                // an MDP file (.json or text) instead of --task
+  std::string task = "FrozenLake4x4";
+  bool slippery = true;
+  std::string mdp_file;
 
   void add_to(Cli& cli);
   Mdp make() const;           // UsageError for a malformed --mdp-file
