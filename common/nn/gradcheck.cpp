@@ -79,7 +79,7 @@ GradCheckResult check_parameter_gradients(Mlp& net, const Matrix& x, Rng& rng, i
   for (Eigen::Index k = 0; k < count; ++k) {
     const Eigen::Index i = samples <= 0 ? k : static_cast<Eigen::Index>(rng.uniform_int(static_cast<std::uint64_t>(n)));
     const double numeric = central_difference(p(i), h, [&] { return reference_loss(net, p, xd, c, hidden, output); });
-    record(r, grads(i), numeric);
+    record(r, static_cast<double>(grads(i)), numeric);
   }
   return r;
 }
@@ -100,8 +100,8 @@ GradCheckResult check_input_gradients(Mlp& net, const Matrix& x, Rng& rng, doubl
   GradCheckResult r;
   for (Eigen::Index i = 0; i < xd.size(); ++i) {
     const double numeric = central_difference(xd(i), h, [&] { return reference_loss(net, p, xd, c, hidden, output); });
-    record(r, dx_full(i), numeric);
-    record(r, dx_only(i), numeric);
+    record(r, static_cast<double>(dx_full(i)), numeric);
+    record(r, static_cast<double>(dx_only(i)), numeric);
   }
   r.checked = xd.size();  // each input once (compared for both backward variants)
   return r;
