@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Do two builds write the same learning outputs? Runs a short run of each chapter executable with
-# each build's binaries, on this machine and one thread, and compares every CSV file byte for byte;
-# then chapter 10's figure3 experiment at smoke scale: its runs' CSV files (and, as a note, results.json).
+# each build's binaries, on this machine and one thread, and compares every CSV file and final network
+# file byte for byte; then chapter 10's figure3 experiment at smoke scale: its runs' CSV and network
+# files (and, as a note, results.json). A file the after build no longer writes, or a run that fails,
+# is a difference; a file only the after build writes is named.
 # For a change that must keep the bits (a refactoring; the golden test is the committed guard).
 #   bash scripts/compare_builds.sh BEFORE_BIN AFTER_BIN [SCRATCH]
 # BEFORE_BIN and AFTER_BIN are bin/ folders of two builds of the same preset (for example a
@@ -36,6 +38,45 @@ runs=(
 )
 
 compared=0 differ=0 skipped=0 k=0
+# The CSV and network files of two run folders: "same (N files)", or which differ or are missing from
+# the after side. Files only the after build writes (a new output) are named, not counted as a difference.
+compare_folders() {
+  local a=$1 b=$2 files=0 bad="" new="" f rel
+  while IFS= read -r f; do
+    rel=${f#"$a/"}
+    files=$((files + 1))
+    if [ ! -e "$b/$rel" ]; then bad="$bad $rel(only before)"; elif ! cmp -s "$f" "$b/$rel"; then bad="$bad $rel"; fi
+  done < <(cd "$a" && find . -type f \( -name '*.csv' -o -name '*.bin' \) -not -path '*/checkpoints/*' \
+             -not -path '*/results/*' | sed 's|^\./||' | sort | sed "s|^|$a/|")
+  while IFS= read -r rel; do
+    [ -e "$a/$rel" ] || new="$new $rel"
+  done < <(cd "$b" && find . -type f \( -name '*.csv' -o -name '*.bin' \) -not -path '*/checkpoints/*' \
+             -not -path '*/results/*' | sed 's|^\./||' | sort)
+  [ $files -gt 0 ] || bad="$bad (no CSV or network file)"
+  [ -z "$new" ] || new="; new in the after build, not compared:$new"
+  if [ -n "$bad" ]; then echo "differ:$bad$new"; else echo "same ($files CSV and network files$new)"; fi
+}
+# Runs one program with each build into $scratch/NAME.before and .after; prints one line.
+run_both() {
+  local name=$1 exe=$2 side bin result
+  shift 2
+  for side in before after; do
+    bin=$before; [ $side = after ] && bin=$after
+    rm -rf "${scratch:?}/$name.$side"
+    if ! "$bin/$exe" "$@" --out "$scratch/$name.$side" > "$scratch/$name.$side.log" 2>&1; then
+      echo "FAILED  $exe $* with the $side build (see $scratch/$name.$side.log)"
+      compared=$((compared + 1)) differ=$((differ + 1))
+      return
+    fi
+  done
+  result=$(compare_folders "$scratch/$name.before" "$scratch/$name.after")
+  compared=$((compared + 1))
+  case $result in
+    same*) echo "same    $exe $* ${result#same }" ;;
+    *) echo "DIFFER  $exe $* ${result#differ}"; differ=$((differ + 1)) ;;
+  esac
+}
+
 for entry in "${runs[@]}"; do
   exe=${entry%%|*} args=${entry#*|}
   k=$((k + 1))
@@ -44,50 +85,19 @@ for entry in "${runs[@]}"; do
     skipped=$((skipped + 1))
     continue
   fi
-  for side in before after; do
-    bin=$before; [ $side = after ] && bin=$after
-    rm -rf "$scratch/$k.$side"
-    # shellcheck disable=SC2086  # args is a list of flags
-    "$bin/$exe" $args --out "$scratch/$k.$side" --quiet > /dev/null
-  done
-  files=0 bad=""
-  for f in "$scratch/$k.before"/*.csv; do
-    [ -e "$f" ] || continue
-    files=$((files + 1))
-    cmp -s "$f" "$scratch/$k.after/$(basename "$f")" || bad="$bad $(basename "$f")"
-  done
-  compared=$((compared + 1))
-  if [ -n "$bad" ]; then
-    differ=$((differ + 1))
-    echo "DIFFER  $exe $args:$bad"
-  else
-    echo "same    $exe $args ($files CSV files)"
-  fi
+  # shellcheck disable=SC2086  # args is a list of flags
+  run_both "$k" "$exe" $args --quiet
 done
+
 # Chapter 10: the figure3 experiment at smoke scale (24 short runs), each build running its own chapter
 # binaries; every run's CSV files must be the same bytes.
 if [ -x "$before/ch10_experiments" ] && [ -x "$after/ch10_experiments" ]; then
-  for side in before after; do
-    bin=$before; [ $side = after ] && bin=$after
-    rm -rf "$scratch/ch10.$side"
-    "$bin/ch10_experiments" run figure3 --scale smoke --jobs 1 --out "$scratch/ch10.$side" > /dev/null
-  done
-  files=0 bad=""
-  while IFS= read -r f; do
-    rel=${f#"$scratch/ch10.before/"}
-    files=$((files + 1))
-    cmp -s "$f" "$scratch/ch10.after/$rel" || bad="$bad $rel"
-  done < <(find "$scratch/ch10.before/figure3" -name '*.csv' -not -path '*/results/*' | sort)
-  compared=$((compared + 1))
-  if [ -n "$bad" ]; then
-    differ=$((differ + 1))
-    echo "DIFFER  ch10_experiments run figure3 --scale smoke:$bad"
-  else
-    echo "same    ch10_experiments run figure3 --scale smoke ($files run CSV files)"
-  fi
+  run_both ch10 ch10_experiments run figure3 --scale smoke --jobs 1
   # What collect made of them: the same unless collect's code or the experiment file changed.
-  results=$scratch/ch10.before/figure3/smoke/results/results.json
-  if cmp -s "$results" "$scratch/ch10.after/figure3/smoke/results/results.json"; then
+  results=figure3/smoke/results/results.json
+  if [ ! -e "$scratch/ch10.before/$results" ] || [ ! -e "$scratch/ch10.after/$results" ]; then
+    echo "        and no results.json on one side"
+  elif cmp -s "$scratch/ch10.before/$results" "$scratch/ch10.after/$results"; then
     echo "        and the same results.json"
   else
     echo "        but another results.json: collect or figure3.toml differ between the builds (not a learning output)"
