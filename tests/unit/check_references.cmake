@@ -34,6 +34,7 @@ Functions: `main()` and `rl::helper()` are in the sources, `std::sort()` is a li
 |---|---|---|
 | (1.1) | `rl::helper` | `src/main.cpp` |
 | (1.2) | `renamed_helper` | `src/main.cpp` |
+| (1.3) | `rl::helper` | `src/run.sh` |
 ]=])
 file(WRITE "${repo}/docs/notes.md" "# The notes\n\nBack to the [guide](../README.md#guide).\n")
 set(outside "shar")
@@ -64,6 +65,7 @@ set(expected
   "README.md:21: link (docs/untracked.md): docs/untracked.md is not tracked by git"
   "README.md:22: `gone_function()`: no function gone_function is called or defined in the project's C++ sources"
   "README.md:27: `renamed_helper`: no function renamed_helper is called or defined in the project's C++ sources"
+  "README.md:28: `rl::helper`: none of this equation map row's files (src/run.sh) holds \"helper(\""
   "src/main.cpp:1: names ${outside}ed/, a folder outside the repository"
   "docs/typo.md:3: a control character (0x08) at column 11: remove it or write it as an escape"
   "docs/typo.md:5: a control character (0x09) at column 12: remove it or write it as an escape"

@@ -25,8 +25,9 @@
 //  functions a backticked call with empty parentheses (`name()`, `ns::Class::name()`) names a function
 //           that the tracked C++ sources call or define; so does every backticked name (`name`,
 //           `Class::name`) in a row of an equation map, a table row that starts `| (N.M)`, such as
-//           the chapters' "The equations in the code". Library namespaces (std::, Eigen::, ...) are
-//           not checked.
+//           the chapters' "The equations in the code", and one of the files that row names holds
+//           `Class::name(` (a member) or `name(`. Library namespaces (std::, Eigen::, ...) are not
+//           checked.
 
 #include <algorithm>
 #include <cctype>
@@ -347,6 +348,13 @@ struct Checker {
   std::vector<std::pair<Problem, std::string>> function_spans;
   std::set<std::string> source_functions;
   int functions = 0;
+  // An equation map's row: its functions (as written) must be in one of its files.
+  struct MapRow {
+    std::string md;
+    int line;
+    std::vector<std::string> functions, files;
+  };
+  std::vector<MapRow> map_rows;
 
   // A code span that is one function named with empty parentheses: its last name; else "".
   static std::string function_name(const std::string& span) {
@@ -364,7 +372,31 @@ struct Checker {
       source_functions.insert((*it)[1].str());
   }
 
+  // What a map row's file must hold for `span`: "Class::name(" for a member (the part before the
+  // name starts upper-case: a class), else "name(".
+  static std::string defined_as(const std::string& span) {
+    const std::size_t sep = span.rfind("::");
+    if (sep == std::string::npos) return span + "(";
+    const std::size_t before = span.rfind("::", sep - 1);
+    const std::size_t from = before == std::string::npos ? 0 : before + 2;
+    const std::string owner = span.substr(from, sep - from);
+    return (std::isupper(static_cast<unsigned char>(owner.front())) ? owner + "::" : "") + span.substr(sep + 2) + "(";
+  }
+
   void report_functions() {
+    for (const MapRow& row : map_rows) {
+      if (row.files.empty()) continue;
+      for (const std::string& f : row.functions) {
+        if (!source_functions.count(bare_name(f))) continue;  // reported below: it is nowhere
+        const std::string wanted = defined_as(f);
+        bool found = false;
+        for (const std::string& file : row.files)
+          found = found || (tree.file(file) && read(root / file).find(wanted) != std::string::npos);
+        if (!found)
+          problems.push_back({row.md, row.line, fmt::format("`{}`: none of this equation map row's files ({}) holds "
+                                                            "\"{}\"", f, fmt::join(row.files, ", "), wanted)});
+      }
+    }
     for (const auto& [p, name] : function_spans)
       if (!source_functions.count(name.front() == '~' ? name.substr(1) : name))
         problems.push_back({p.file, p.line, fmt::format("{}: no function {} is called or defined in the project's C++ "
@@ -453,8 +485,15 @@ struct Checker {
       const int line = static_cast<int>(i) + 1;
       for (const std::string& dest : link_destinations(without_code(lines[i]))) check_link(md, line, dest);
       const bool map_row = equation_map_row(lines[i]);
-      for (const auto& [b, e] : code_spans(lines[i]))
-        check_code_span(md, line, lines[i].substr(b, e - b), map_row);
+      MapRow row{md, line, {}, {}};
+      for (const auto& [b, e] : code_spans(lines[i])) {
+        const std::string span = lines[i].substr(b, e - b);
+        check_code_span(md, line, span, map_row);
+        if (!map_row) continue;
+        if (!bare_name(span).empty()) row.functions.push_back(span);
+        else if (tree.file(span)) row.files.push_back(span);
+      }
+      if (map_row) map_rows.push_back(std::move(row));
     }
   }
 
