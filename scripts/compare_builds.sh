@@ -8,7 +8,7 @@
 #   bash scripts/compare_builds.sh BEFORE_BIN AFTER_BIN [SCRATCH]
 # BEFORE_BIN and AFTER_BIN are bin/ folders of two builds of the same preset (for example a
 # worktree of the older commit built with `cmake --preset portable`). A chapter missing from one of
-# them is reported and skipped. Prints one line per run and a total; exit 1 if any CSV differs.
+# them is reported and skipped. Prints one line per run and a total; exit 1 if any run differs or fails.
 set -euo pipefail
 
 if [ $# -lt 2 ] || [ $# -gt 3 ]; then
@@ -38,20 +38,24 @@ runs=(
 )
 
 compared=0 differ=0 skipped=0 k=0
-# The CSV and network files of two run folders: "same (N files)", or which differ or are missing from
-# the after side. Files only the after build writes (a new output) are named, not counted as a difference.
+# The learning outputs in a run folder, relative to it: CSV and network files, not checkpoints, not
+# chapter 10's collected results. Nothing if the folder is missing.
+outputs() {
+  [ -d "$1" ] || return 0
+  (cd "$1" && find . -type f \( -name '*.csv' -o -name '*.bin' \) -not -path '*/checkpoints/*' \
+     -not -path '*/results/*' | sed 's|^\./||' | sort)
+}
+# The outputs of two run folders: "same (N files)", or which differ or are missing from the after
+# side. Files only the after build writes (a new output) are named, not counted as a difference.
 compare_folders() {
-  local a=$1 b=$2 files=0 bad="" new="" f rel
-  while IFS= read -r f; do
-    rel=${f#"$a/"}
+  local a=$1 b=$2 files=0 bad="" new="" rel
+  while IFS= read -r rel; do
     files=$((files + 1))
-    if [ ! -e "$b/$rel" ]; then bad="$bad $rel(only before)"; elif ! cmp -s "$f" "$b/$rel"; then bad="$bad $rel"; fi
-  done < <(cd "$a" && find . -type f \( -name '*.csv' -o -name '*.bin' \) -not -path '*/checkpoints/*' \
-             -not -path '*/results/*' | sed 's|^\./||' | sort | sed "s|^|$a/|")
+    if [ ! -e "$b/$rel" ]; then bad="$bad $rel(only before)"; elif ! cmp -s "$a/$rel" "$b/$rel"; then bad="$bad $rel"; fi
+  done < <(outputs "$a")
   while IFS= read -r rel; do
     [ -e "$a/$rel" ] || new="$new $rel"
-  done < <(cd "$b" && find . -type f \( -name '*.csv' -o -name '*.bin' \) -not -path '*/checkpoints/*' \
-             -not -path '*/results/*' | sed 's|^\./||' | sort)
+  done < <(outputs "$b")
   [ $files -gt 0 ] || bad="$bad (no CSV or network file)"
   [ -z "$new" ] || new="; new in the after build, not compared:$new"
   if [ -n "$bad" ]; then echo "differ:$bad$new"; else echo "same ($files CSV and network files$new)"; fi

@@ -12,13 +12,13 @@
 namespace ch09 {
 
 void add_conservative_settings(rl::Cli& cli, ConservativeConfig& cons) {
-  // The loop's evaluations are the test's samples: this program's --help says so (chapter 06's loop
-  // knows nothing of the test). The loop's settings must be registered first.
-  cli.app().get_option("--eval-episodes")->description("deterministic episodes per actor per evaluation: the swap "
-                                                      "test's sample (each side)");
-  cli.app().get_option("--report-episodes")->description("episodes per actor per evaluation for the reported curve, "
-                                                        "of which the first --eval-episodes are the swap test's (0: "
-                                                        "--eval-episodes)");
+  // The loop's evaluations are the test's samples: this program's --help adds that to the loop's own
+  // text (chapter 06's loop knows nothing of the test). The loop's settings must be registered first.
+  for (const auto& [flag, role] : {std::pair{"--eval-episodes", ": the swap test's sample (each side)"},
+                                   std::pair{"--report-episodes", "; the first --eval-episodes are the swap test's"}}) {
+    CLI::Option* option = cli.app().get_option(flag);
+    option->description(option->get_description() + role);
+  }
   rl::stats::add_criterion_settings(cli, cons.criterion, cons.range);  // the test: --criterion ... --range
   cli.setting("--swap-start", cons.swap_start,
               "environment steps before the first swap test; the target actor is averaged as in TD3 until then")

@@ -2,7 +2,7 @@
 //   check_references ROOT
 // The files are those `git ls-files` lists (a fresh clone has nothing else); a checker run outside
 // a git checkout (no ROOT/.git) says so and exits 0. One line per problem, FILE:LINE: what is wrong;
-// exit 1 if any. Five checks:
+// exit 1 if any. Six checks:
 //  links    every relative Markdown link or image, [text](path), [text](path#anchor), (#anchor) and
 //           [label]: path, in a tracked .md file names a tracked file or folder, and its anchor is a
 //           heading of the target .md file (GitHub's slug: lowercase, punctuation but '-' and '_'
@@ -384,6 +384,11 @@ struct Checker {
   }
 
   void report_functions() {
+    std::map<std::string, std::string> texts;  // the files the map rows name, each read once
+    auto text_of = [&](const std::string& file) -> const std::string& {
+      auto it = texts.find(file);
+      return it != texts.end() ? it->second : texts.emplace(file, read(root / file)).first->second;
+    };
     for (const MapRow& row : map_rows) {
       if (row.files.empty()) continue;
       for (const std::string& f : row.functions) {
@@ -391,7 +396,7 @@ struct Checker {
         const std::string wanted = defined_as(f);
         bool found = false;
         for (const std::string& file : row.files)
-          found = found || (tree.file(file) && read(root / file).find(wanted) != std::string::npos);
+          found = found || (tree.file(file) && text_of(file).find(wanted) != std::string::npos);
         if (!found)
           problems.push_back({row.md, row.line, fmt::format("`{}`: none of this equation map row's files ({}) holds "
                                                             "\"{}\"", f, fmt::join(row.files, ", "), wanted)});
