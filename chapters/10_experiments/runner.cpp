@@ -22,6 +22,7 @@
 #include "io/atomic_file.hpp"
 #include "io/build_info.hpp"
 #include "io/checkpoint_folder.hpp"
+#include "tasks/mujoco_task.hpp"
 
 namespace ch10 {
 namespace fs = std::filesystem;
@@ -94,6 +95,18 @@ std::vector<std::string> args_now(const Run& run) {
   return run.args;
 }
 
+// This process's environment, with $RL_TASK_MODELS pointing to the sweep's frozen task models (freeze) where the
+// sweep has them; a sweep frozen before they were copied reads the build's.
+std::vector<std::string> child_environment(const fs::path& root) {
+  const fs::path models = fs::absolute(root / "bin" / "tasks");
+  const bool frozen = fs::is_directory(models);
+  std::vector<std::string> env;
+  for (char** e = environ; *e != nullptr; ++e)
+    if (!frozen || std::strncmp(*e, "RL_TASK_MODELS=", 15) != 0) env.emplace_back(*e);
+  if (frozen) env.push_back("RL_TASK_MODELS=" + models.string());
+  return env;
+}
+
 // Starts `run` with its output appended to its log; returns the child's pid.
 pid_t spawn(const Run& run, const fs::path& root, const fs::path& sweep) {
   const fs::path exe = root / "bin" / run.executable;
@@ -111,6 +124,10 @@ pid_t spawn(const Run& run, const fs::path& root, const fs::path& sweep) {
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env_text = child_environment(root);
+  std::vector<char*> envp;
+  for (auto& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const int fd = ::open(log.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) throw rl::IoError("cannot open " + log.string() + ": " + std::strerror(errno));
   const pid_t pid = ::fork();
@@ -118,7 +135,7 @@ pid_t spawn(const Run& run, const fs::path& root, const fs::path& sweep) {
   if (pid == 0) {  // the child: only async-signal-safe calls until exec
     ::dup2(fd, 1);
     ::dup2(fd, 2);
-    ::execv(argv[0], argv.data());
+    ::execve(argv[0], argv.data(), envp.data());
     ::_exit(127);
   }
   ::close(fd);
@@ -181,6 +198,20 @@ void freeze(const std::vector<Run>& runs, const fs::path& root, const fs::path& 
     const fs::path tmp = to.string() + ".tmp";
     fs::copy_file(bin / exe, tmp, fs::copy_options::overwrite_existing);
     fs::rename(tmp, to);
+  }
+  // The task models too, for the same reason, and so that a sweep runs where the source tree is not.
+  if (const fs::path models = root / "bin" / "tasks"; !fs::exists(models)) {
+    const fs::path from = rl::task_model_dir();
+    if (!fs::is_directory(from))
+      throw rl::UsageError(fmt::format("the task models' folder {} does not exist; allowed: a folder with the tasks' "
+                                       "MJCF files ($RL_TASK_MODELS, or common/tasks of the source tree)",
+                                       from.string()));
+    const fs::path tmp = models.string() + ".tmp";
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    for (const auto& file : fs::directory_iterator(from))
+      if (file.path().extension() == ".xml") fs::copy_file(file.path(), tmp / file.path().filename());
+    fs::rename(tmp, models);
   }
   const std::string revision = rl::build_info().value("git_revision", "unknown");
   if (!fs::exists(root / "bin" / "REVISION")) {

@@ -410,6 +410,13 @@ set_tests_properties(smoke_ch10_export_collect_same PROPERTIES LABELS "smoke" DE
 add_test(NAME smoke_ch10_partial_sweep_figures
          COMMAND bash -c "rm -rf ${ch10_out}/partial && ${ch10} run figure1 --scale smoke --backend slurm --dry-run --out ${ch10_out}/partial > /dev/null && ${ch10} exec figure1 --scale smoke --index 0 --out ${ch10_out}/partial > /dev/null && out=$(${ch10} collect figure1 --scale smoke --out ${ch10_out}/partial) && echo \"$out\" && grep -q 'collected 1 of 4 runs' <<< \"$out\" && ! grep -q 'was not drawn' <<< \"$out\"")
 set_tests_properties(smoke_ch10_partial_sweep_figures PROPERTIES LABELS "smoke")
+# The task models are frozen with the binaries: a run reads ROOT/bin/tasks even where $RL_TASK_MODELS names no folder.
+add_test(NAME smoke_ch10_frozen_task_models
+         COMMAND bash -c "rm -rf ${ch10_out}/models && ${ch10} run figure1 --scale smoke --backend slurm --dry-run --out ${ch10_out}/models > /dev/null && test -f ${ch10_out}/models/bin/tasks/hopper.xml && RL_TASK_MODELS=/nonexistent ${ch10} exec figure1 --scale smoke --index 0 --out ${ch10_out}/models && test -f ${ch10_out}/models/figure1/smoke/td3/Hopper/td3-current/seed1/summary.json")
+set_tests_properties(smoke_ch10_frozen_task_models PROPERTIES LABELS "smoke")
+rl_smoke(ch10_freeze_no_task_models RC 2 ONE_LINE STDERR_REGEX "the task models' folder /nonexistent does not exist; allowed: "
+         CLEAN ${ch10_out}/nomodels
+         COMMAND ${CMAKE_COMMAND} -E env RL_TASK_MODELS=/nonexistent ${ch10} run figure1 --scale smoke --backend slurm --dry-run --out ${ch10_out}/nomodels)
 # An exported run does not change: a second export over a changed file is refused.
 rl_smoke(ch10_export_refuses_changed RC 2 ONE_LINE STDERR_REGEX "exists with other bytes than .*an exported run does not change"
          DEPENDS smoke_ch10_figure4_smoke
