@@ -445,9 +445,9 @@ set_tests_properties(smoke_ch10_committed_results_here PROPERTIES LABELS "smoke"
 # scripts/pathologies.sh (chapter 10's Results) on a fixture of two tests: a swap, then a flat tie with an escape.
 set(pathologies bash ${CMAKE_SOURCE_DIR}/scripts/pathologies.sh)
 rl_smoke(pathologies_fixture RC 0
-         STDOUT_REGEX "seed1: 2 tests, 1 swaps. 1 at a flat tie \\(the first at 3000\\). 1 escapes \\(1 at a flat tie\\), online 10.0 before and 12.0 after, on average. best online evaluation 30.0 at step 2000 \\(in the random phase\\)\n[^\n]*pathologies: 1 runs. 2 tests, 1 swaps. 1 at a flat tie, in 1 runs. 1 escapes, 1 at a flat tie. online 10.0 before an escape and 12.0 after, on average. 1 runs saturated in the random phase"
+         STDOUT_REGEX "seed1: 2 tests, 1 swaps. 1 at a flat tie \\(the first at 3000\\). 1 escapes \\(1 at a flat tie\\), online 10.0 before and 12.0 after, on average. best online evaluation 30.0 at step 2000 \\(in the random phase\\). second half: online 11.0, target 10.0\n[^\n]*pathologies: 1 runs. 2 tests, 1 swaps. 1 at a flat tie, in 1 runs. 1 escapes, 1 at a flat tie. online 10.0 before an escape and 12.0 after, on average. 1 runs saturated in the random phase. second half: online 11.0, target 10.0 \\(the mean of the runs\\)"
          COMMAND ${pathologies} ${CMAKE_SOURCE_DIR}/tests/data/pathologies)
-rl_smoke(pathologies_no_runs RC 2 ONE_LINE STDERR_REGEX "stats: no swaps.csv there or in its seed folders"
+rl_smoke(pathologies_no_runs RC 2 ONE_LINE STDERR_REGEX "stats: no evaluations.csv there or in its seed folders"
          COMMAND ${pathologies} ${CMAKE_SOURCE_DIR}/tests/data/stats)
 add_test(NAME smoke_ch10_slurm_same_results
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/test_ch10_slurm.sh ${ch10} ${scratch}/ch10_slurm
