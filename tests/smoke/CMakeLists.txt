@@ -440,7 +440,7 @@ add_test(NAME smoke_flags_documented
 set_tests_properties(smoke_flags_documented PROPERTIES LABELS "smoke")
 # The committed here-scale sweeps (issue #11): their results/ are what collect makes of their runs.
 add_test(NAME smoke_ch10_committed_results_here
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${CMAKE_SOURCE_DIR}/figures/data/ch10 here figure3 figure4 warmup)
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/ch10/collect_same.sh ${ch10} ${CMAKE_SOURCE_DIR}/figures/data/ch10 here figure3 figure4 warmup remedies)
 set_tests_properties(smoke_ch10_committed_results_here PROPERTIES LABELS "smoke" SKIP_RETURN_CODE 77 TIMEOUT 600)
 # scripts/pathologies.sh (chapter 10's Results) on a fixture of two tests: a swap, then a flat tie with an escape.
 set(pathologies bash ${CMAKE_SOURCE_DIR}/scripts/pathologies.sh)
