@@ -408,12 +408,15 @@ RunState run_state(const Run& run, const fs::path& sweep) {
     } catch (const std::exception&) {
       return {"failed", "summary.json is not valid JSON", 0};
     }
-    if (summary.contains("diverged")) return {"diverged", summary["diverged"].get<std::string>(), s.steps_done};
+    if (summary.contains("wall_seconds") && summary["wall_seconds"].is_number())
+      s.seconds = summary["wall_seconds"].get<double>();
+    if (summary.contains("diverged"))
+      return {"diverged", summary["diverged"].get<std::string>(), s.steps_done, s.seconds};
     s.state = "done";
     if (summary.contains("best_eval_online") && summary["best_eval_online"].is_number())
       s.detail = fmt::format("best online evaluation {:.1f}", summary["best_eval_online"].get<double>());
     if (summary.contains("wall_seconds") && summary["wall_seconds"].is_number())
-      s.detail.append(fmt::format("{}{:.0f} s", s.detail.empty() ? "" : "; ", summary["wall_seconds"].get<double>()));
+      s.detail.append(fmt::format("{}{:.0f} s", s.detail.empty() ? "" : "; ", s.seconds));
     return s;
   }
   const fs::path running = log_file(sweep, run, ".running");
@@ -440,18 +443,21 @@ RunState run_state(const Run& run, const fs::path& sweep) {
 int print_status(const std::vector<Run>& runs, const fs::path& sweep) {
   std::map<std::string, int> counts;
   std::int64_t steps = 0, total = 0;
+  double seconds = 0;
   for (const auto& run : runs) {
     const RunState s = run_state(run, sweep);
     ++counts[s.state];
     steps += s.steps_done;
+    seconds += s.seconds;
     total += run.total_timesteps;
     fmt::print("{:<11} {}{}\n", s.state, run.dir.string(), s.detail.empty() ? "" : "  (" + s.detail + ")");
   }
   std::string line;
   for (const char* state : {"done", "diverged", "running", "stopped", "interrupted", "failed", "pending"})
     if (counts[state]) line += fmt::format("{}{} {}", line.empty() ? "" : ", ", counts[state], state);
-  fmt::print("{} runs: {}; {} of {} environment steps ({:.1f}%)\n", runs.size(), line, steps, total,
-             total ? 100.0 * static_cast<double>(steps) / static_cast<double>(total) : 0.0);
+  fmt::print("{} runs: {}; {} of {} environment steps ({:.1f}%); {:.2f} CPU-hours in the complete runs\n", runs.size(),
+             line, steps, total, total ? 100.0 * static_cast<double>(steps) / static_cast<double>(total) : 0.0,
+             seconds / 3600.0);
   return 0;
 }
 

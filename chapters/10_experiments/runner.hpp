@@ -66,10 +66,11 @@ struct RunState {
   std::string state;   // done, diverged, running, stopped, failed, interrupted, pending
   std::string detail;  // e.g. "checkpoint at step 40000", "exit 2 (bad input): ..."
   std::int64_t steps_done = 0;
+  double seconds = 0;  // a complete run's wall_seconds (summary.json): one core's time
 };
 RunState run_state(const Run& run, const std::filesystem::path& sweep);
 
-// Prints one line per run and the totals; returns 0.
+// Prints one line per run and the totals (runs by state, steps, the complete runs' CPU-hours); returns 0.
 int print_status(const std::vector<Run>& runs, const std::filesystem::path& sweep);
 
 }  // namespace ch10

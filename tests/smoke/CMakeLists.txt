@@ -401,7 +401,7 @@ foreach(experiment figure1 figure3 figure4 ablation remedies warmup)
            STDOUT_REGEX "collected ${runs_${experiment}} of ${runs_${experiment}} runs of ${experiment} at scale smoke"
            FOLDER ${ch10_out}/${experiment}/smoke/results FILES results.json final.md table1.md ${pngs_${experiment}}
            COMMAND ${ch10} run ${experiment} --scale smoke --jobs 2 --out ${ch10_out})
-  rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "${runs_${experiment}} runs: ${runs_${experiment}} done. [0-9]+ of [0-9]+ environment steps \\(100.0%\\)"
+  rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "${runs_${experiment}} runs: ${runs_${experiment}} done. [0-9]+ of [0-9]+ environment steps \\(100.0%\\). [0-9]+\\.[0-9][0-9] CPU-hours in the complete runs"
            DEPENDS smoke_ch10_${experiment}_smoke COMMAND ${ch10} status ${experiment} --scale smoke --out ${ch10_out})
 endforeach()
 set_tests_properties(smoke_ch10_figure4_smoke smoke_ch10_remedies_smoke smoke_ch10_warmup_smoke PROPERTIES DEPENDS smoke_ch10_figure3_smoke)
