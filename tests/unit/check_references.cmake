@@ -35,7 +35,20 @@ Functions: `main()` and `rl::helper()` are in the sources, `std::sort()` is a li
 | (1.1) | `rl::helper` | `src/main.cpp` |
 | (1.2) | `renamed_helper` | `src/main.cpp` |
 | (1.3) | `rl::helper` | `src/run.sh` |
+
+<!-- copy of docs/table.md -->
+| a | b |
+|---|---|
+| 1 | 2 |
+
+<!-- copy of docs/table.md -->
+| a | b |
+|---|---|
+| 1 | 3 |
+
+<!-- copy of docs/gone.md -->
 ]=])
+file(WRITE "${repo}/docs/table.md" "| a | b |\n|---|---|\n| 1 | 2 |\n")
 file(WRITE "${repo}/docs/notes.md" "# The notes\n\nBack to the [guide](../README.md#guide).\n")
 set(outside "shar")
 file(WRITE "${repo}/src/main.cpp" "// The paper is in ../${outside}ed/paper.\nint helper() { return 0; }\nint main() { return helper(); }\n")
@@ -66,6 +79,8 @@ set(expected
   "README.md:22: `gone_function()`: no function gone_function is called or defined in the project's C++ sources"
   "README.md:27: `renamed_helper`: no function renamed_helper is called or defined in the project's C++ sources"
   "README.md:28: `rl::helper`: none of this equation map row's files (src/run.sh) holds \"helper(\""
+  "README.md:38: copy of docs/table.md: its line 3 is not this one (copy the file again)"
+  "README.md:40: copy of docs/gone.md: not a tracked file"
   "src/main.cpp:1: names ${outside}ed/, a folder outside the repository"
   "docs/typo.md:3: a control character (0x08) at column 11: remove it or write it as an escape"
   "docs/typo.md:5: a control character (0x09) at column 12: remove it or write it as an escape"

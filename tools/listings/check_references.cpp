@@ -2,7 +2,7 @@
 //   check_references ROOT
 // The files are those `git ls-files` lists (a fresh clone has nothing else); a checker run outside
 // a git checkout (no ROOT/.git) says so and exits 0. One line per problem, FILE:LINE: what is wrong;
-// exit 1 if any. Six checks:
+// exit 1 if any. Seven checks:
 //  links    every relative Markdown link or image, [text](path), [text](path#anchor), (#anchor) and
 //           [label]: path, in a tracked .md file names a tracked file or folder, and its anchor is a
 //           heading of the target .md file (GitHub's slug: lowercase, punctuation but '-' and '_'
@@ -28,6 +28,9 @@
 //           the chapters' "The equations in the code", and one of the files that row names holds
 //           `Class::name(` (a member) or `name(`. Library namespaces (std::, Eigen::, ...) are not
 //           checked.
+//  copies   the lines after a line `<!-- copy of PATH -->` in a tracked .md file are the lines of the tracked
+//           file PATH (from the repository's root), all of them in order: a results table copied into a
+//           text, which must be copied again when its run is collected again.
 
 #include <algorithm>
 #include <cctype>
@@ -340,7 +343,7 @@ struct Checker {
   std::set<std::string> top_folders;
   std::map<std::string, std::set<std::string>> anchor_cache;
   std::vector<Problem> problems;
-  int links = 0, paths = 0;
+  int links = 0, paths = 0, copies = 0;
   // Backticked paths that are not tracked, to ask git whether it ignores them.
   std::vector<Problem> untracked_paths;
   std::vector<std::string> untracked_words;
@@ -500,6 +503,30 @@ struct Checker {
       }
       if (map_row) map_rows.push_back(std::move(row));
     }
+    check_copies(md, lines, fenced);
+  }
+
+  void check_copies(const std::string& md, const std::vector<std::string>& lines, const std::vector<bool>& fenced) {
+    static const std::regex mark(R"(^<!-- copy of (\S+) -->\s*$)");
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      std::smatch m;
+      if (fenced[i] || !std::regex_match(lines[i], m, mark)) continue;
+      ++copies;
+      const std::string path = m[1].str();
+      if (!tree.file(path)) {
+        problems.push_back({md, static_cast<int>(i) + 1, fmt::format("copy of {}: not a tracked file", path)});
+        continue;
+      }
+      std::vector<std::string> want = split_lines(read(root / path));
+      while (!want.empty() && want.back().empty()) want.pop_back();
+      for (std::size_t k = 0; k < want.size(); ++k)
+        if (i + 1 + k >= lines.size() || lines[i + 1 + k] != want[k]) {
+          const std::string what =
+              fmt::format("copy of {}: its line {} is not this one (copy the file again)", path, k + 1);
+          problems.push_back({md, static_cast<int>(i + 2 + k), what});
+          break;
+        }
+    }
   }
 
   void check_control(const std::string& file, const std::string& text) {
@@ -632,8 +659,9 @@ int main(int argc, char** argv) try {
     return a.file != b.file ? a.file < b.file : a.line < b.line;
   });
   for (const Problem& p : c.problems) fmt::print("{}:{}: {}\n", p.file, p.line, p.what);
-  fmt::print("check_references: {} tracked files, {} Markdown; {} links, {} backticked paths, {} backticked functions; "
-             "{} problems\n", files.size(), markdown, c.links, c.paths, c.functions, c.problems.size());
+  fmt::print("check_references: {} tracked files, {} Markdown; {} links, {} backticked paths, {} backticked functions, "
+             "{} copies; {} problems\n", files.size(), markdown, c.links, c.paths, c.functions, c.copies,
+             c.problems.size());
   return c.problems.empty() ? 0 : 1;
 } catch (const std::exception& e) {  // git could not be started
   fmt::print(stderr, "check_references: {}\n", e.what());
