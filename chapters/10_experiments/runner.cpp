@@ -408,15 +408,14 @@ RunState run_state(const Run& run, const fs::path& sweep) {
     } catch (const std::exception&) {
       return {"failed", "summary.json is not valid JSON", 0};
     }
-    if (summary.contains("wall_seconds") && summary["wall_seconds"].is_number())
-      s.seconds = summary["wall_seconds"].get<double>();
+    const bool timed = summary.contains("wall_seconds") && summary["wall_seconds"].is_number();
+    if (timed) s.seconds = summary["wall_seconds"].get<double>();
     if (summary.contains("diverged"))
       return {"diverged", summary["diverged"].get<std::string>(), s.steps_done, s.seconds};
     s.state = "done";
     if (summary.contains("best_eval_online") && summary["best_eval_online"].is_number())
       s.detail = fmt::format("best online evaluation {:.1f}", summary["best_eval_online"].get<double>());
-    if (summary.contains("wall_seconds") && summary["wall_seconds"].is_number())
-      s.detail.append(fmt::format("{}{:.0f} s", s.detail.empty() ? "" : "; ", s.seconds));
+    if (timed) s.detail.append(fmt::format("{}{:.0f} s", s.detail.empty() ? "" : "; ", s.seconds));
     return s;
   }
   const fs::path running = log_file(sweep, run, ".running");

@@ -5,15 +5,17 @@ set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 
 # rl_smoke(name RC code [ONE_LINE] [STDERR_REGEX re] [ABSENT path] [FILES ...] [FOLDER dir] [CLEAN dir] COMMAND ...)
 function(rl_smoke name)
-  cmake_parse_arguments(ARG "ONE_LINE" "RC;STDERR_REGEX;STDOUT_REGEX;ABSENT;FOLDER;CLEAN;SAME_AS;DIFFERENT_FROM" "FILES;COMMAND;DEPENDS"
-                        ${ARGN})
-  if(ARG_UNPARSED_ARGUMENTS)  # a ';' in a quoted value splits it: the regex would be cut there
-    message(FATAL_ERROR "rl_smoke(${name}): unexpected arguments '${ARG_UNPARSED_ARGUMENTS}' (a ';' in a value?)")
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "ONE_LINE" "RC;STDERR_REGEX;STDOUT_REGEX;ABSENT;FOLDER;CLEAN;SAME_AS;DIFFERENT_FROM"
+                        "FILES;COMMAND;DEPENDS")
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "rl_smoke(${name}): unexpected arguments '${ARG_UNPARSED_ARGUMENTS}'")
   endif()
   set(defs -DRC=${ARG_RC})
   foreach(key STDERR_REGEX STDOUT_REGEX ABSENT FOLDER CLEAN SAME_AS DIFFERENT_FROM)
     if(DEFINED ARG_${key})
-      list(APPEND defs "-D${key}=${ARG_${key}}")
+      # PARSE_ARGV keeps a ';' of a quoted value (a regex's "...; allowed: ..."); escaped, it stays one argument.
+      string(REPLACE ";" "\\;" value "${ARG_${key}}")
+      list(APPEND defs "-D${key}=${value}")
     endif()
   endforeach()
   if(ARG_ONE_LINE)
@@ -40,7 +42,7 @@ foreach(exe ch01_value_iteration ch02_policy_iteration)
   rl_smoke(${exe}_refuses_existing RC 2 ONE_LINE STDERR_REGEX "already holds a run" DEPENDS smoke_${exe}_run
            COMMAND ${bin} --out ${out})
   # --resume of a finished run says so and writes nothing (the reproduction below compares the files).
-  rl_smoke(${exe}_resume RC 0 STDOUT_REGEX "is a complete run. nothing to resume" DEPENDS smoke_${exe}_refuses_existing
+  rl_smoke(${exe}_resume RC 0 STDOUT_REGEX "is a complete run; nothing to resume" DEPENDS smoke_${exe}_refuses_existing
            COMMAND ${bin} --out ${out} --resume --quiet)
   rl_smoke(${exe}_no_slippery RC 0 CLEAN ${out}_det FOLDER ${out}_det FILES config.toml
            COMMAND ${bin} --no-slippery --out ${out}_det --quiet)
@@ -181,7 +183,7 @@ rl_smoke(tasks_rollout RC 0 STDOUT_REGEX "^step,reward,terminated,truncated,obs_
          COMMAND ${tasks} rollout Hopper --actions ${data}/hopper_actions.csv --no-reset-noise)
 rl_smoke(tasks_random RC 0 STDOUT_REGEX "\"return_mean\"" COMMAND ${tasks} random Ant --episodes 2 --seed 3)
 rl_smoke(tasks_speed RC 0 STDOUT_REGEX "\"overhead_percent\"" COMMAND ${tasks} speed InvertedPendulum --seconds 0.1)
-rl_smoke(tasks_bad_task RC 2 ONE_LINE STDERR_REGEX "unknown task 'Humanoid'. allowed: Hopper" COMMAND ${tasks} info Humanoid)
+rl_smoke(tasks_bad_task RC 2 ONE_LINE STDERR_REGEX "unknown task 'Humanoid'; allowed: Hopper" COMMAND ${tasks} info Humanoid)
 rl_smoke(tasks_bad_actions RC 2 ONE_LINE STDERR_REGEX "bad_actions.csv:2: 'abc' is not a finite number"
          COMMAND ${tasks} rollout Hopper --actions ${data}/bad_actions.csv)
 rl_smoke(tasks_short_actions RC 2 ONE_LINE STDERR_REGEX "short_actions.csv:1: 2 values, expected 3"
@@ -361,24 +363,24 @@ set(ch10 $<TARGET_FILE:ch10_experiments>)
 set(ch10_out ${scratch}/ch10)
 rl_smoke(ch10_help RC 0 STDOUT_REGEX "plan.*run.*status.*collect" COMMAND ${ch10} --help)
 rl_smoke(ch10_list RC 0 STDOUT_REGEX "figure3 +TD3 and Conservative TD3.*Table 1" COMMAND ${ch10} list)
-rl_smoke(ch10_bad_experiment RC 2 ONE_LINE STDERR_REGEX "unknown experiment 'figure99'. allowed: ablation, figure1, figure3, figure4, remedies, warmup"
+rl_smoke(ch10_bad_experiment RC 2 ONE_LINE STDERR_REGEX "unknown experiment 'figure99'; allowed: ablation, figure1, figure3, figure4, remedies, warmup"
          COMMAND ${ch10} plan figure99 --scale smoke)
 rl_smoke(ch10_bad_scale RC 2 ONE_LINE STDERR_REGEX "--scale: huge not in" COMMAND ${ch10} plan figure3 --scale huge)
 rl_smoke(ch10_no_subcommand RC 2 ONE_LINE STDERR_REGEX "subcommand" COMMAND ${ch10})
 rl_smoke(ch10_bad_index RC 2 ONE_LINE STDERR_REGEX "does not exist: start the sweep" COMMAND ${ch10} exec figure3 --scale smoke --index 0 --out ${ch10_out}/none)
 foreach(bad bad_key not_toml bad_executable huge_grid non_ascii)
-  set(regex_non_ascii "non_ascii.toml:2:15: a non-ASCII character. allowed: ASCII only")
-  set(regex_huge_grid "experiment huge_grid at scale smoke: more than 100000 runs. allowed: at most 100000")
-  set(regex_bad_key "bad_key.toml: configuration\\[0\\]\\.setings: unknown key. allowed: ")
+  set(regex_non_ascii "non_ascii.toml:2:15: a non-ASCII character; allowed: ASCII only")
+  set(regex_huge_grid "experiment huge_grid at scale smoke: more than 100000 runs; allowed: at most 100000")
+  set(regex_bad_key "bad_key.toml: configuration\\[0\\]\\.setings: unknown key; allowed: ")
   set(regex_not_toml "not_toml.toml:1: not valid TOML")
-  set(regex_bad_executable "bad_executable.toml: configuration\\[0\\]\\.executable: 'ch11_sac'. allowed: ")
+  set(regex_bad_executable "bad_executable.toml: configuration\\[0\\]\\.executable: 'ch11_sac'; allowed: ")
   rl_smoke(ch10_malformed_${bad} RC 2 ONE_LINE STDERR_REGEX "${regex_${bad}}"
            COMMAND ${CMAKE_COMMAND} -E env RL_EXPERIMENTS=${CMAKE_SOURCE_DIR}/tests/data/ch10 ${ch10} plan ${bad} --scale smoke)
 endforeach()
 rl_smoke(ch10_typo_in_a_setting RC 2 ONE_LINE STDERR_REGEX "typo_setting/smoke/td3/Hopper/td3-2018/seed1 \\(ch07_td3\\): .*--polcy-noise"
          ABSENT ${ch10_out}/typo_setting
          COMMAND ${CMAKE_COMMAND} -E env RL_EXPERIMENTS=${CMAKE_SOURCE_DIR}/tests/data/ch10 ${ch10} run typo_setting --scale smoke --out ${ch10_out})
-rl_smoke(ch10_local_dry_run RC 0 STDOUT_REGEX "dry run: the runs above would run. nothing was written" ABSENT ${ch10_out}/dry/figure1
+rl_smoke(ch10_local_dry_run RC 0 STDOUT_REGEX "dry run: the runs above would run; nothing was written" ABSENT ${ch10_out}/dry/figure1
          COMMAND ${ch10} run figure1 --scale smoke --dry-run --out ${ch10_out}/dry)
 rl_smoke(ch10_plan_seed_major RC 0 STDOUT_REGEX "^[^\n]*figure3/smoke/td3/Hopper/td3-2018/seed1\tch07_td3 --task Hopper --seed 1 --total-timesteps 1200 "
          COMMAND ${ch10} plan figure3 --scale smoke --out ${ch10_out})
@@ -401,7 +403,7 @@ foreach(experiment figure1 figure3 figure4 ablation remedies warmup)
            STDOUT_REGEX "collected ${runs_${experiment}} of ${runs_${experiment}} runs of ${experiment} at scale smoke"
            FOLDER ${ch10_out}/${experiment}/smoke/results FILES results.json final.md table1.md ${pngs_${experiment}}
            COMMAND ${ch10} run ${experiment} --scale smoke --jobs 2 --out ${ch10_out})
-  rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "${runs_${experiment}} runs: ${runs_${experiment}} done. [0-9]+ of [0-9]+ environment steps \\(100.0%\\). [0-9]+\\.[0-9][0-9] CPU-hours in the complete runs"
+  rl_smoke(ch10_${experiment}_status RC 0 STDOUT_REGEX "${runs_${experiment}} runs: ${runs_${experiment}} done; [0-9]+ of [0-9]+ environment steps \\(100.0%\\); [0-9]+\\.[0-9][0-9] CPU-hours in the complete runs"
            DEPENDS smoke_ch10_${experiment}_smoke COMMAND ${ch10} status ${experiment} --scale smoke --out ${ch10_out})
 endforeach()
 set_tests_properties(smoke_ch10_figure4_smoke smoke_ch10_remedies_smoke smoke_ch10_warmup_smoke PROPERTIES DEPENDS smoke_ch10_figure3_smoke)
@@ -417,7 +419,7 @@ set_tests_properties(smoke_ch10_partial_sweep_figures PROPERTIES LABELS "smoke")
 add_test(NAME smoke_ch10_frozen_task_models
          COMMAND bash -c "rm -rf ${ch10_out}/models && ${ch10} run figure1 --scale smoke --backend slurm --dry-run --out ${ch10_out}/models > /dev/null && test -f ${ch10_out}/models/bin/tasks/hopper.xml && RL_TASK_MODELS=/nonexistent ${ch10} exec figure1 --scale smoke --index 0 --out ${ch10_out}/models && test -f ${ch10_out}/models/figure1/smoke/td3/Hopper/td3-current/seed1/summary.json")
 set_tests_properties(smoke_ch10_frozen_task_models PROPERTIES LABELS "smoke")
-rl_smoke(ch10_freeze_no_task_models RC 2 ONE_LINE STDERR_REGEX "the task models' folder /nonexistent does not exist. allowed: "
+rl_smoke(ch10_freeze_no_task_models RC 2 ONE_LINE STDERR_REGEX "the task models' folder /nonexistent does not exist; allowed: "
          CLEAN ${ch10_out}/nomodels
          COMMAND ${CMAKE_COMMAND} -E env RL_TASK_MODELS=/nonexistent ${ch10} run figure1 --scale smoke --backend slurm --dry-run --out ${ch10_out}/nomodels)
 # An exported run does not change: a second export over a changed file is refused.
@@ -445,7 +447,7 @@ set_tests_properties(smoke_ch10_committed_results_here PROPERTIES LABELS "smoke"
 # scripts/pathologies.sh (chapter 10's Results) on a fixture of two tests: a swap, then a flat tie with an escape.
 set(pathologies bash ${CMAKE_SOURCE_DIR}/scripts/pathologies.sh)
 rl_smoke(pathologies_fixture RC 0
-         STDOUT_REGEX "seed1: 2 tests, 1 swaps. 1 at a flat tie \\(the first at 3000\\). 1 escapes \\(1 at a flat tie\\), online 10.0 before and 12.0 after, on average. best online evaluation 30.0 at step 2000 \\(in the random phase\\). second half: online 11.0, target 10.0\n[^\n]*pathologies: 1 runs. 2 tests, 1 swaps. 1 at a flat tie, in 1 runs. 1 escapes, 1 at a flat tie. online 10.0 before an escape and 12.0 after, on average. 1 runs saturated in the random phase. second half: online 11.0, target 10.0 \\(the mean of the runs\\)"
+         STDOUT_REGEX "seed1: 2 tests, 1 swaps; 1 at a flat tie \\(the first at 3000\\); 1 escapes \\(1 at a flat tie\\), online 10.0 before and 12.0 after, on average; best online evaluation 30.0 at step 2000 \\(in the random phase\\); second half: online 11.0, target 10.0\n[^\n]*pathologies: 1 runs; 2 tests, 1 swaps; 1 at a flat tie, in 1 runs; 1 escapes, 1 at a flat tie; online 10.0 before an escape and 12.0 after, on average; 1 runs saturated in the random phase; second half: online 11.0, target 10.0 \\(the mean of the runs\\)"
          COMMAND ${pathologies} ${CMAKE_SOURCE_DIR}/tests/data/pathologies)
 rl_smoke(pathologies_no_runs RC 2 ONE_LINE STDERR_REGEX "stats: no evaluations.csv there or in its seed folders"
          COMMAND ${pathologies} ${CMAKE_SOURCE_DIR}/tests/data/stats)
